@@ -251,13 +251,14 @@ class TraceOps:
 #: The tracing backend.
 TRACE = TraceOps()
 
-def compile_law(law, argument_names: tuple[str, ...]):
+def compile_law(law, argument_names: tuple[str, ...], *, returns_list: bool = False):
     """The float function of ``law`` traced with :data:`TRACE` and compiled.
 
     ``law(*inputs, ops)`` receives one traced input per name and returns a flat tuple of
     floats or traced values; the compiled function takes the same positional floats and
-    returns that tuple evaluated (its source is its ``source`` attribute). Everything else
-    ``law`` depends on is frozen into the function: the caller caches it accordingly.
+    returns that tuple evaluated (a list with ``returns_list``; its source is its ``source``
+    attribute). Everything else ``law`` depends on is frozen into the function: the caller
+    caches it accordingly.
     """
     tracer = _Tracer()
     _ACTIVE.append(tracer)
@@ -267,7 +268,8 @@ def compile_law(law, argument_names: tuple[str, ...]):
         _ACTIVE.pop()
     source = (f"def traced({', '.join(argument_names)}):\n"
               + "".join(f"    {line}\n" for line in tracer.blocks[0])
-              + f"    return ({', '.join(_s(v) for v in outputs)},)\n")
+              + (f"    return [{', '.join(_s(v) for v in outputs)}]\n" if returns_list else
+                 f"    return ({', '.join(_s(v) for v in outputs)},)\n"))
     namespace = {"_m": math}
     exec(compile(source, f"<traced {getattr(law, '__name__', 'law')}>", "exec"), namespace)
     fn = namespace["traced"]

@@ -454,6 +454,62 @@ _INPUT_NAMES = tuple(f"{v}_{k}" for v in _VECTOR_INPUTS for k in "xyz") + (
     "right_vertical_irregularity")
 
 
+def forces_in_global_axes(position: Vec, velocity: Vec, axle: Vec, angular_velocity: Vec,
+                          frame: TrackFrame, params: WheelsetContactParameters, ops=FLOAT, *,
+                          spin_angle=None, details: bool = False) -> tuple:
+    """:func:`wheelset_kinematics` then :func:`rail_forces_in_basis`, turned back into global
+    axes, as one flat tuple (the body of :func:`wheelset_rail_forces`, written on ``ops`` so
+    that callers can trace it, :mod:`contact.compiled`).
+
+    Returns
+    -------
+    tuple of float
+        Force [N] and moment [N m] on the wheelset (6 values); with ``details`` then the
+        lateral displacement [m] and for the left and right wheel ``Y``, ``Q`` [N] and the
+        values of :data:`DETAIL_KEYS`.
+    """
+    basis = wheelset_basis(axle, frame.normal, ops)
+    up, forward = basis[0], basis[1]
+    kin = wheelset_kinematics(position, velocity, axle, angular_velocity, frame, params, ops,
+                              basis=basis)
+    result = rail_forces_in_basis(kin, params, ops, details=details, spin_angle=spin_angle)
+    local, wheels = result if details else (result, None)
+
+    def to_global(b):
+        return tuple(b[0] * forward[k] + b[1] * axle[k] + b[2] * up[k] for k in range(3))
+
+    out = to_global(local[:3]) + to_global(local[3:])
+    if details:
+        out += (kin.lateral,)
+        for name in ("left", "right"):
+            wheel = wheels[name]
+            force = to_global(wheel[:3])
+            out += (_dot(force, frame.lateral), _dot(force, frame.normal)) + tuple(wheel[3:])
+    return out
+
+
+def frame_ahead(frame: TrackFrame, rates: TrackFrame, distance) -> TrackFrame:
+    """The track frame ``distance`` [m] further along the track, to first order.
+
+    ``rates`` holds the derivatives along the track of every field of ``frame`` (its
+    ``origin`` field the tangent, per metre: ``track.Alignment.frame_rates``,
+    ``track.RailIrregularities.slopes``). The neglected terms are of the order of
+    ``kappa distance^2 / 2`` for the origin and ``(kappa distance)^2 / 2`` for the unit
+    vectors (kappa the curvature [1/m]): below 1e-12 m and 1e-11 for ``distance`` within
+    0.05 mm of the expansion point on a 350 m curve. Arithmetic only, so it can be traced.
+    """
+    def ahead(a, b):
+        return (a[0] + distance * b[0], a[1] + distance * b[1], a[2] + distance * b[2])
+
+    return TrackFrame(
+        ahead(frame.origin, rates.origin), ahead(frame.tangent, rates.tangent),
+        ahead(frame.lateral, rates.lateral), ahead(frame.normal, rates.normal),
+        frame.left_lateral_irregularity + distance * rates.left_lateral_irregularity,
+        frame.left_vertical_irregularity + distance * rates.left_vertical_irregularity,
+        frame.right_lateral_irregularity + distance * rates.right_lateral_irregularity,
+        frame.right_vertical_irregularity + distance * rates.right_vertical_irregularity)
+
+
 def _global_forces(params: WheelsetContactParameters, spin: bool, details: bool):
     """:func:`wheelset_rail_forces` for ``params`` as a flat float function of the flattened
     inputs (:mod:`contact.compiled`: traced once, cached on the parameter set)."""
@@ -467,25 +523,8 @@ def _global_forces(params: WheelsetContactParameters, spin: bool, details: bool)
         vec = [tuple(values[3 * i:3 * i + 3]) for i in range(len(_VECTOR_INPUTS))]
         position, velocity, axle, omega, origin, tangent, lateral, normal = vec
         frame = TrackFrame(origin, tangent, lateral, normal, *values[24:28])
-        basis = wheelset_basis(axle, normal, ops)
-        up, forward = basis[0], basis[1]
-        kin = wheelset_kinematics(position, velocity, axle, omega, frame, params, ops,
-                                  basis=basis)
-        result = rail_forces_in_basis(kin, params, ops, details=details,
-                                      spin_angle=values[28] if spin else None)
-        local, wheels = result if details else (result, None)
-
-        def to_global(b):
-            return tuple(b[0] * forward[k] + b[1] * axle[k] + b[2] * up[k] for k in range(3))
-
-        out = to_global(local[:3]) + to_global(local[3:])
-        if details:
-            out += (kin.lateral,)
-            for name in ("left", "right"):
-                wheel = wheels[name]
-                force = to_global(wheel[:3])
-                out += (_dot(force, lateral), _dot(force, normal)) + tuple(wheel[3:])
-        return out
+        return forces_in_global_axes(position, velocity, axle, omega, frame, params, ops,
+                                     spin_angle=values[28] if spin else None, details=details)
 
     law.__name__ = "wheelset_rail_forces"
     fn = cache[(spin, details)] = compile_law(law, _INPUT_NAMES + (("spin_angle",) if spin

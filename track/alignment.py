@@ -456,6 +456,45 @@ class Alignment:
             (sp * sn, -sp * c, cp),
         )
 
+    def frame_rates(
+        self, s: float
+    ) -> tuple[
+        tuple[float, float, float],
+        tuple[float, float, float],
+        tuple[float, float, float],
+    ]:
+        """Derivatives along the track of the unit vectors of :meth:`frame` at ``s`` [m].
+
+        Differentiating ``tangent = (cos H, sin H, 0)``, ``lateral = cos(phi) n_h + sin(phi)
+        e_z`` and ``normal = -sin(phi) n_h + cos(phi) e_z`` with ``dH/ds = kappa`` (the
+        curvature) and ``d sin(phi)/ds = -(d cant/ds) / (2 S)`` (the cant ramp of a
+        transition); the origin's derivative is the tangent.
+
+        Returns
+        -------
+        d_tangent, d_lateral, d_normal : tuple of 3 float
+            Per metre of track [1/m]; zero on straight level track (and off its ends).
+        """
+        if s < 0.0 or s > self._end_s:
+            zero = (0.0, 0.0, 0.0)
+            return zero, zero, zero
+        i = self._seg(s)
+        u = s - self._s0[i]
+        dk = self._dk[i]
+        k0 = self._k0[i]
+        kappa = k0 + dk * u
+        hd = self._h0[i] + u * (k0 + 0.5 * dk * u)
+        c, sn = math.cos(hd), math.sin(hd)
+        sp = -(self._c0[i] + self._dc[i] * u) * self._inv_2s  # sin(phi)
+        dsp = -self._dc[i] * self._inv_2s
+        cp = math.sqrt(1.0 - sp * sp)
+        dcp = -sp * dsp / cp
+        return (
+            (-kappa * sn, kappa * c, 0.0),
+            (-dcp * sn - cp * kappa * c, dcp * c - cp * kappa * sn, dsp),
+            (dsp * sn + sp * kappa * c, -dsp * c + sp * kappa * sn, dcp),
+        )
+
     def project(self, x: float, y: float, s_guess: float) -> float:
         """Arc length ``s`` [m] of the centreline point nearest to the horizontal point
         ``(x, y)`` [m].

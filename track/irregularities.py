@@ -207,6 +207,9 @@ class _Sampled:
 _SIDES = {"left": (True, False), "right": (False, True), "both": (True, True)}
 _ZEROS = (0.0, 0.0, 0.0, 0.0)
 
+#: Half-width [m] of the central differences of :meth:`RailIrregularities.slopes`.
+SLOPE_STEP = 1.0e-3
+
 
 class RailIrregularities:
     """Sum of deterministic irregularities on the left and right rails.
@@ -332,6 +335,17 @@ class RailIrregularities:
                 if right:
                     vert_r += v
         return (lat_l, vert_l, lat_r, vert_r)
+
+    def slopes(self, s: float, *, step: float = SLOPE_STEP
+               ) -> tuple[float, float, float, float]:
+        """Derivatives along the track [m/m] of the four values of :meth:`at` at ``s`` [m]:
+        central differences over ``s +- step`` [m] (exact on the linear pieces of the sampled
+        irregularities; the cosine kinks and dips are smooth on this scale)."""
+        if not self._items:
+            return _ZEROS
+        ahead, behind = self.at(s + step), self.at(s - step)
+        scale = 0.5 / step
+        return tuple([(a - b) * scale for a, b in zip(ahead, behind)])
 
     def sample(self, s: float | np.ndarray) -> dict[str, np.ndarray]:
         """Irregularities at many stations.

@@ -36,6 +36,7 @@ from exudyn.rigidBodyUtilities import RigidBodyInertia
 from contact.wheelset import wheelset_rail_forces
 from track import Alignment, RailIrregularities
 from vehicle_models.body_graphics import car_body_graphics, frame_graphics, wheelset_graphics
+from vehicle_models.compiled_contact import compiled_contacts
 from vehicle_models.joint_frames import AXLE_TO_JOINT_Z, joint_load, joint_state
 from vehicle_models.layout import GRAVITY, Layout, vehicle_layout
 from vehicle_models.solver_settings import SolverSettings
@@ -581,10 +582,14 @@ class VehicleModel:
     def _contact_function(self, index: int):
         """Connector user function of wheelset ``index``'s rail contact.
 
-        ``solver.contact_functions == "symbolic"``: the law recorded for C++ evaluation, its
-        track frame and axes fed by ``_pre_step`` (:mod:`vehicle_models.symbolic_contact`);
-        otherwise (and without ``exudyn.symbolic``) the Python function below.
+        ``solver.contact_functions == "compiled"``: the function below traced into one float
+        function, its track frame fed by ``_pre_step`` (:mod:`vehicle_models.compiled_contact`);
+        ``"symbolic"``: the law recorded for C++ evaluation, its track frame and axes fed by
+        ``_pre_step`` (:mod:`vehicle_models.symbolic_contact`); otherwise (and for
+        ``"symbolic"`` without ``exudyn.symbolic``) the Python function below, the reference.
         """
+        if self.solver.contact_functions == "compiled":
+            return compiled_contacts(self).function(index)
         if self.solver.contact_functions == "symbolic":
             from vehicle_models.symbolic_contact import symbolic_contacts
 
@@ -655,9 +660,10 @@ class VehicleModel:
         if self.solver.progress and t >= state.next_progress:
             print(f"\r  simulated {t:7.2f} s", end="", file=sys.stderr, flush=True)
             state.next_progress = t + 1.0
-        feeder = self.__dict__.get("symbolic_contacts")
-        if feeder is not None:  # symbolic contacts: track frames and axes for this step
-            feeder.update(mbs, t)
+        for feed in ("compiled_contacts", "symbolic_contacts"):
+            feeder = self.__dict__.get(feed)
+            if feeder is not None:  # the track under each wheelset (and its axes) for this step
+                feeder.update(mbs, t)
         limit = self.contact.flange_clearance + self.solver.derailment_lateral_m
         for index, name in enumerate(self.wheelset_names):
             p = mbs.GetNodeOutput(self.nodes[name], exu.OutputVariableType.Position)

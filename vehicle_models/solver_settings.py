@@ -6,7 +6,7 @@ from dataclasses import asdict, dataclass, fields
 
 INTEGRATORS = ("generalized_alpha", "trapezoidal")
 ROTATION_COORDINATES = ("euler_parameters", "rotation_vector")
-CONTACT_FUNCTIONS = ("symbolic", "python")
+CONTACT_FUNCTIONS = ("compiled", "python", "symbolic")
 
 
 @dataclass(frozen=True)
@@ -76,7 +76,7 @@ class SolverSettings:
     derailment_length_m: float = 2.0
     contact_onset_m: float = 2.0e-5
     rotation_coordinates: str = "rotation_vector"
-    contact_functions: str = "python"
+    contact_functions: str = "compiled"
     progress: bool = False
 
     def __post_init__(self) -> None:

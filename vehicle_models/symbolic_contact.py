@@ -67,8 +67,8 @@ _ARGUMENTS = ("mbs", "t", "itemNumber", "displacement", "rotation", "velocity",
 #: Finite-difference step of the axes' derivatives with respect to the joint angles [rad].
 ANGLE_STEP = 1.0e-6
 
-#: Step [m] of the central differences giving the irregularities' slopes.
-IRREGULARITY_STEP = 1.0e-3
+#: Step [m] of the central differences along the track (track roll rate, axes projections).
+ALONG_TRACK_STEP = 1.0e-3
 
 
 def _is_symbolic(x) -> bool:
@@ -235,8 +235,7 @@ class SymbolicContacts:
         sin_phi = -sum(horizontal[k] * normal[k] for k in range(3))
         irr = model.irregularities
         values = irr.at(station)
-        ahead, behind = irr.at(station + IRREGULARITY_STEP), irr.at(station - IRREGULARITY_STEP)
-        slopes = [(a - b) / (2.0 * IRREGULARITY_STEP) for a, b in zip(ahead, behind)]
+        slopes = irr.slopes(station)
         n_j = self._to_joint(normal)
         axle = joint_axle(alpha, beta)
         up, forward, a_n, up_n = wheelset_basis(axle, n_j)
@@ -261,7 +260,7 @@ class SymbolicContacts:
         scalars[_S_UPN:_S_UPN + 3] = up_n, upa, upb
         scalars[_S_IRR:_S_IRR + 4] = values
         scalars[_S_SLOPE:_S_SLOPE + 4] = slopes
-        step = IRREGULARITY_STEP
+        step = ALONG_TRACK_STEP
         scalars[_S_ROLL_RATE] = (align.track_roll(station + step)
                                  - align.track_roll(station - step)) / (2.0 * step)
         ahead_b = wheelset_basis(axle, self._to_joint(align.frame(station + step)[3]))

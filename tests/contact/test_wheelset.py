@@ -5,7 +5,8 @@ import math
 import pytest
 
 from contact import nadal_limit
-from contact.wheelset import TrackFrame, WheelsetContactParameters, wheelset_rail_forces
+from contact.wheelset import (TrackFrame, WheelsetContactParameters, frame_ahead,
+                              wheelset_rail_forces)
 
 R0, LAM, CLEAR, S = 0.46, 0.05, 0.007, 0.8
 KV = 1.3e8
@@ -112,3 +113,26 @@ def test_flange_force_ratio_below_nadal_for_modest_push():
                                       details=True)
     wheel = info["right"]
     assert 0.0 < wheel["Y"] / wheel["Q"] < nadal_limit(math.radians(70), 0.3)
+
+
+def test_frame_ahead_carries_the_frame_to_first_order():
+    """frame_ahead against the exact frame of a circular arc R = 350 m with cant (track.
+    Alignment, itself checked against analytic circles): 0.05 mm ahead the origin agrees to
+    1e-10 m (the remainder kappa xi^2 / 2 is 4e-12 m; the tabulated centreline's own
+    interpolation is at 1e-12 m) and the unit vectors to 1e-11 ((kappa xi)^2 / 2), 10 cm ahead
+    to the remainder's size 1.5e-5 m and 5e-8; at xi = 0 it is the frame itself."""
+    from track import Alignment
+
+    alignment = Alignment([{"type": "curve", "length": 400.0, "radius": 350.0,
+                            "direction": "left", "cant": 0.15}], 1.6)
+    s0 = 200.0
+    frame = TrackFrame(*alignment.frame(s0), 0.001, -0.002, 0.0005, 0.0)
+    rates = TrackFrame(frame.tangent, *alignment.frame_rates(s0), 0.01, 0.02, -0.03, 0.0)
+    assert frame_ahead(frame, rates, 0.0) == frame
+    for xi, origin_tol, axis_tol in ((5.0e-5, 1e-10, 1e-11), (0.1, 1.5e-5, 5e-8)):
+        ahead = frame_ahead(frame, rates, xi)
+        exact = alignment.frame(s0 + xi)
+        for got, want, tol in zip((ahead.origin, ahead.tangent, ahead.lateral, ahead.normal),
+                                  exact, (origin_tol, axis_tol, axis_tol, axis_tol)):
+            assert got == pytest.approx(want, abs=tol)
+        assert ahead.left_lateral_irregularity == pytest.approx(0.001 + 0.01 * xi, abs=1e-15)

@@ -391,3 +391,21 @@ def test_invalid_segments_raise(bad, word):
     """Invalid segment dicts raise ValueError naming the offending item."""
     with pytest.raises(ValueError, match=word):
         Alignment([bad], TWO_S)
+
+
+@pytest.mark.parametrize("s", [-5.0, 50.0, 130.0, 155.0, 250.0, 470.0, 500.0, 700.0])
+def test_frame_rates_are_the_derivatives_of_the_frame(s):
+    """frame_rates against central differences of frame (+-1 mm, truncation ~1e-12 per m) on
+    the straight, in the transitions (curvature and cant ramps), on the curve and beyond the
+    ends; and the tangent's rate is curvature times the horizontal normal."""
+    a = Alignment(seed_like_track(), TWO_S)
+    h = 1.0e-3
+    ahead, behind = a.frame(s + h), a.frame(s - h)
+    rates = a.frame_rates(s)
+    for k, rate in enumerate(rates, start=1):
+        numeric = [(p - m) / (2.0 * h) for p, m in zip(ahead[k], behind[k])]
+        assert rate == pytest.approx(numeric, abs=1e-9)
+        assert all(type(v) is float for v in rate)
+    _, (c, sn, _), _, _ = a.frame(s)
+    kappa = a.curvature(s)
+    assert rates[0] == pytest.approx((-kappa * sn, kappa * c, 0.0), abs=1e-15)

@@ -162,3 +162,18 @@ def test_random_item_reproduces_the_generator_and_fades_in():
     assert abs(irr.at(20.0)[1]) < 1e-12 and irr.at(100.0)[2:] == (0.0, 0.0)
     again = RailIrregularities([dict(item)])
     assert again.at(123.4) == irr.at(123.4)
+
+
+def test_slopes_are_the_derivatives_of_the_irregularities():
+    """RailIrregularities.slopes against the analytic derivative of the cosine kink
+    a (1 - cos(2 pi (s - s0) / L)) / 2, i.e. a pi sin(2 pi (s - s0) / L) / L, on the left rail
+    only; the right rail and ideal rails have zero slope."""
+    start, length, amplitude = 10.0, 8.0, 0.004
+    irr = RailIrregularities([{"type": "lateral_cosine_kink", "rail": "left", "start": start,
+                               "length": length, "amplitude": amplitude}])
+    for s in (11.0, 13.0, 15.5):
+        exact = amplitude * np.pi / length * np.sin(2.0 * np.pi * (s - start) / length)
+        slopes = irr.slopes(s)
+        assert slopes[0] == pytest.approx(exact, rel=1e-6)
+        assert slopes[1:] == (0.0, 0.0, 0.0)
+    assert RailIrregularities([]).slopes(12.0) == (0.0, 0.0, 0.0, 0.0)

@@ -1,0 +1,94 @@
+"""Compiled contact connectors (the default) against the Python reference connector.
+
+Second formulation check: the reference connector (``contact_functions="python"``) projects
+the wheelset on the alignment at every call (a Newton iteration on the tabulated centreline)
+and calls :func:`contact.wheelset.wheelset_rail_forces`; the compiled one
+(:mod:`vehicle_models.compiled_contact`) is one traced float function fed once per step with
+the frame at a predicted station and carrying it to the state to first order. They share the
+law, not the track geometry nor the code path (joint rotation, frame expansion, tracing), so
+their agreement checks the tracing and the fed geometry.
+"""
+
+import numpy as np
+import pytest
+
+import studies
+from studies.simulation import resolve_case
+from tests.vehicle_models.test_symbolic_contact import CASES, _state
+from vehicle_models import SolverSettings, VehicleModel
+from vehicle_models.compiled_contact import compiled_contacts
+
+SPEED = 100.0 / 3.6
+
+
+def _models(track="curve_R350_h150", overrides=None, vehicle="uz_highspeed_2axle"):
+    veh, trk = resolve_case(vehicle, track, overrides=overrides)
+    return tuple(VehicleModel(veh, trk, speed=SPEED, solver=SolverSettings(contact_functions=m))
+                 for m in ("python", "compiled"))
+
+
+def _compare(python, compiled, case, *, shift, index=0):
+    """Reference and compiled connector outputs at one state, the compiled one fed at a station
+    ``shift`` [m] before the state's own (the prediction error within a step)."""
+    station, *rest = case
+    args = _state(python, station, *rest)
+    python.state.stations[index] = station
+    extra = (None,) * 5
+    reference = python._contact_function(index)(python.mbs, 0.0, 0, *args, *extra)
+    feeder = compiled_contacts(compiled)
+    feeder._feed(index, station - shift)
+    function = feeder.functions[index]
+    return np.array(reference), np.array(function(compiled.mbs, 0.0, 0, *args, *extra))
+
+
+@pytest.fixture(scope="module")
+def curve_models():
+    return _models()
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+@pytest.mark.parametrize("shift", [0.0, 1.0e-4])
+def test_compiled_law_matches_python_law(curve_models, name, shift):
+    """Same six connector values on the same state, fed at the state's station or 0.1 mm
+    before it (20 times a typical prediction error): within 1e-7 of the largest force or
+    moment component (the first-order expansion's remainder, ~(kappa xi)^2 times the
+    stiffness) plus 1e-3 N."""
+    python, compiled = curve_models
+    reference, value = _compare(python, compiled, CASES[name], shift=shift)
+    assert np.abs(reference).max() > 100.0
+    for part in (slice(0, 3), slice(3, 6)):
+        scale = np.abs(reference[part]).max()
+        assert np.abs(value[part] - reference[part]).max() <= 1e-7 * scale + 1e-3
+
+
+@pytest.mark.parametrize("overrides", [
+    {"track": {"irregularities": [{"type": "periodic_dip", "rail": "both", "period": 12.5,
+                                   "start": 0.0, "length": 1.0, "depth": 0.002}]}},
+    {"track": {"contact.falling_friction": {"ratio_A": 0.4, "coefficient_B": 0.6}}},
+    {"vehicle": {"wheelset.imbalance": {"mass": 0.5, "radius": 0.5, "wheel": "left"}}},
+], ids=["rail_joint_dip", "falling_friction", "imbalance"])
+def test_compiled_law_with_irregularities_falling_friction_and_imbalance(overrides):
+    """Second formulation check in a rail-joint dip (fed with its slope, 0.1 mm before the
+    state), with falling friction and with an imbalance (the spin angle passed through)."""
+    python, compiled = _models(overrides=overrides)
+    for case in (CASES["tread only, straight"], CASES["flange contact, curve"]):
+        reference, value = _compare(python, compiled, (12.8,) + case[1:], shift=1.0e-4)
+        scale = np.abs(reference[:3]).max()
+        assert np.abs(value[:3] - reference[:3]).max() <= 1e-7 * scale + 1e-3
+
+
+def test_compiled_curving_run_matches_python():
+    """A 4 s run onto the R = 350 m curve with both settings: every recorded wheelset
+    displacement within 1 nm and the flange forces within 1 N of 50 kN (rounding and the
+    neglected expansion terms, which feed back through the dynamics)."""
+    runs = {mode: studies.simulate("uz_highspeed_2axle", "curve_R350_h150", speed_kmh=100.0,
+                                   duration_s=4.0, initial_station_m=40.0,
+                                   contact_functions=mode)
+            for mode in ("python", "compiled")}
+    py, fast = runs["python"], runs["compiled"]
+    assert py.status == fast.status == "ok"
+    assert py["ws1.right.flange"].max() > 10.0e3  # flanging on the outer rail
+    for i in range(1, 5):
+        assert np.abs(py[f"ws{i}.y"] - fast[f"ws{i}.y"]).max() < 1.0e-9
+        for side in ("left", "right"):
+            assert np.abs(py[f"ws{i}.{side}.flange"] - fast[f"ws{i}.{side}.flange"]).max() < 1.0

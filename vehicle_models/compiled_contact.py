@@ -1,0 +1,170 @@
+"""Compiled wheel-rail contact connectors: one traced float function per connector call.
+
+The reference contact connector (``SolverSettings(contact_functions="python")``,
+``VehicleModel._contact_function``) turns the joint quantities into global vectors, projects
+the wheelset on the alignment (a Newton iteration), builds the track frame there and calls
+:func:`contact.wheelset.wheelset_rail_forces`, at every call. Here (``"compiled"``, the default)
+the same chain is traced once (:mod:`contact.compiled`) into a single function of plain floats
+from the connector's arguments to its return vector, and the track is fed once per time step
+by the PreStep function (:meth:`CompiledContacts.update`):
+
+- the station ``s*`` of the wheelset's position predicted at the end of the step,
+  ``p + h v`` (the connector is evaluated at the end of the step, during Newton's iteration),
+- the track frame at ``s*`` (:meth:`track.Alignment.frame`), its derivatives along the track
+  (:meth:`track.Alignment.frame_rates`), the rail irregularities and their slopes
+  (:meth:`track.RailIrregularities.slopes`).
+
+Inside the function the frame is carried to the wheelset's actual position by
+:func:`contact.wheelset.frame_ahead` over ``xi = (p - origin) . tangent``, the distance along
+the tangent from the fed origin. ``xi`` is the prediction's error: micrometres (about
+``h^2 a``), so the neglected second-order terms are below 1e-12 m, and the forces agree with the
+reference to rounding (``tests/vehicle_models/test_compiled_contact.py``). Everything else is
+the reference's own code, on traced floats: :func:`contact.wheelset.forces_in_global_axes`, the
+joint rotation of :mod:`vehicle_models.joint_frames` (exact sines and cosines of the joint
+angles).
+
+Tracks with seed 001 supports (the wheelsets roll on track windows,
+:mod:`vehicle_models.track_windows`) and the linearisation keep the reference functions.
+"""
+
+from __future__ import annotations
+
+import math
+
+import exudyn as exu
+
+from contact.compiled import compile_law
+from contact.wheelset import TrackFrame, forces_in_global_axes, frame_ahead
+
+#: Names of the traced function's arguments: the connector's joint quantities, then the feed.
+_JOINT_INPUTS = ("d_x", "d_y", "d_z", "alpha", "beta", "v_x", "v_y", "v_z", "w_x", "w_y",
+                 "w_z")
+_FEED_VECTORS = ("origin", "tangent", "lateral", "normal", "d_tangent", "d_lateral",
+                 "d_normal")
+_FEED_INPUTS = tuple(f"{v}_{k}" for v in _FEED_VECTORS for k in "xyz") + tuple(
+    f"{kind}_{name}" for kind in ("irregularity", "slope")
+    for name in ("left_lateral", "left_vertical", "right_lateral", "right_vertical"))
+
+
+def connector_law(params, joint_rows: tuple, *, spin: bool):
+    """The traced connector function of one wheelset's contact (cached on ``params``).
+
+    Parameters
+    ----------
+    params : contact.wheelset.WheelsetContactParameters
+        Frozen into the function.
+    joint_rows : tuple of 9 float
+        Rotation from marker 0's joint frame to global axes, row-major (``VehicleModel._g``).
+    spin : bool
+        Whether the function takes a last argument ``spin_angle`` [rad] (imbalance).
+
+    Returns
+    -------
+    callable
+        ``f(d_x, d_y, d_z, alpha, beta, v_x, ..., w_z, *feed[, spin_angle])`` -> the six
+        connector values (acting as ``-f`` on marker 1, in joint axes); ``feed`` as built by
+        :meth:`CompiledContacts.update`, 29 floats.
+    """
+    cache = params.__dict__.setdefault("_traced_laws", {})
+    key = ("connector", joint_rows, spin)
+    fn = cache.get(key)
+    if fn is not None:
+        return fn
+    g = joint_rows
+    to_global = ((g[0], g[1], g[2]), (g[3], g[4], g[5]), (g[6], g[7], g[8]))
+    to_joint = tuple(tuple(-g[3 * j + i] for j in range(3)) for i in range(3))  # -G^T
+
+    def law(*args):
+        *x, ops = args
+        alpha, beta = x[3], x[4]
+        cb = ops.cos(beta)
+        position = ops.matvec(to_global, tuple(x[0:3]))
+        velocity = ops.matvec(to_global, tuple(x[5:8]))
+        omega = ops.matvec(to_global, tuple(x[8:11]))
+        axle = ops.matvec(to_global, (ops.sin(beta), -ops.sin(alpha) * cb, ops.cos(alpha) * cb))
+        f = x[11:]
+        vec = [tuple(f[3 * i:3 * i + 3]) for i in range(len(_FEED_VECTORS))]
+        origin, tangent, lateral, normal, d_tangent, d_lateral, d_normal = vec
+        fed = TrackFrame(origin, tangent, lateral, normal, *f[21:25])
+        rates = TrackFrame(tangent, d_tangent, d_lateral, d_normal, *f[25:29])
+        along = ((position[0] - origin[0]) * tangent[0] + (position[1] - origin[1]) * tangent[1]
+                 + (position[2] - origin[2]) * tangent[2])
+        frame = frame_ahead(fed, rates, along)
+        out = forces_in_global_axes(position, velocity, axle, omega, frame, params, ops,
+                                    spin_angle=f[29] if spin else None)
+        return ops.matvec(to_joint, out[0:3]) + ops.matvec(to_joint, out[3:6])
+
+    law.__name__ = "contact_connector"
+    names = _JOINT_INPUTS + _FEED_INPUTS + (("spin_angle",) if spin else ())
+    fn = cache[key] = compile_law(law, names, returns_list=True)  # Exudyn converts lists faster
+    return fn
+
+
+class CompiledContacts:
+    """The compiled contact functions of one :class:`~vehicle_models.assembly.VehicleModel`
+    and the PreStep feed of their track (see the module docstring)."""
+
+    def __init__(self, model) -> None:
+        self.model = model
+        self.step = model.solver.step_s
+        self.feeds: list[list[float]] = []
+        self.functions: list = []  # the connector user functions, per wheelset
+
+    def _feed(self, index: int, station: float) -> None:
+        model = self.model
+        align, irr = model.alignment, model.irregularities
+        origin, tangent, lateral, normal = align.frame(station)
+        rates = align.frame_rates(station)
+        self.feeds[index][:] = (*origin, *tangent, *lateral, *normal, *rates[0], *rates[1],
+                                *rates[2], *irr.at(station), *irr.slopes(station))
+
+    def function(self, index: int):
+        """The connector user function of wheelset ``index``, fed at its initial station."""
+        model = self.model
+        params = model.contact
+        spin = params.imbalance_mass > 0.0
+        law = connector_law(params, model._g, spin=spin)
+        self.feeds.append([0.0] * len(_FEED_INPUTS))
+        self._feed(index, model.state.stations[index])
+        feed = self.feeds[index]
+        if spin:
+            spin_angle = model.contact_spin_angle
+
+            def contact(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity,
+                        stiffness, damping, rotJ0, rotJ1, offset):
+                return law(*displacement, rotation[0], rotation[1], *velocity,
+                           *angularVelocity, *feed, spin_angle(t, rotation[2]))
+        else:
+            def contact(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity,
+                        stiffness, damping, rotJ0, rotJ1, offset):
+                return law(*displacement, rotation[0], rotation[1], *velocity,
+                           *angularVelocity, *feed)
+        self.functions.append(contact)
+        return contact
+
+    def update(self, mbs, t: float) -> None:
+        """PreStep: feed every wheelset's function at the station of its position predicted at
+        the end of the step; also keeps ``model.state.stations`` (the current stations)."""
+        model = self.model
+        stations = model.state.stations
+        project = model.alignment.project
+        h = self.step
+        pos_t, vel_t = exu.OutputVariableType.Position, exu.OutputVariableType.Velocity
+        for index, name in enumerate(model.wheelset_names):
+            node = model.nodes[name]
+            p = mbs.GetNodeOutput(node, pos_t).tolist()  # floats: numpy scalars are slow
+            v = mbs.GetNodeOutput(node, vel_t).tolist()
+            if not all(math.isfinite(c) for c in p):
+                return  # the PreStep function reports the divergence
+            s = project(p[0], p[1], stations[index])
+            stations[index] = s
+            self._feed(index, project(p[0] + h * v[0], p[1] + h * v[1],
+                                      s + h * math.hypot(v[0], v[1])))
+
+
+def compiled_contacts(model) -> CompiledContacts:
+    """The model's :class:`CompiledContacts` (created on first use)."""
+    feeder = model.__dict__.get("compiled_contacts")
+    if feeder is None:
+        feeder = model.__dict__["compiled_contacts"] = CompiledContacts(model)
+    return feeder
