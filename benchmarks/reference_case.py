@@ -4,16 +4,23 @@ test).
 Runs ``uz_highspeed_2axle`` on ``curve_R350_h150`` at 100 km/h for 20 s (all contact
 nonlinearities on) with
 
-- the Exudyn model, contact connectors as Python user functions (``contact_functions="python"``,
-  the default),
-- the Exudyn model, contact connectors as symbolic (C++) user functions (``"symbolic"``),
+- the Exudyn model with its default settings: compiled contact functions
+  (``contact_functions="compiled"``), symbolic element functions, Tait-Bryan wheelsets, 2 ms
+  step, Newton tolerance 1e-4,
+- the same with every user function in plain Python (``contact_functions="python"``,
+  ``element_functions="python"``, the reference formulation),
+- the same with symbolic (C++) contact functions (``contact_functions="symbolic"``),
+- the default model with the ``solver`` settings of the ``curving`` study (its YAML: 5 ms step,
+  Newton tolerance 1e-3 for quasi-static curving, validated in
+  ``tests/studies/test_curving_settings.py``),
 - the hand-derived Lagrange model (``vehicle_models.lagrange.LagrangeModel.simulate``, scipy's
   implicit Radau, the same vehicle, track, speed and duration),
 
 each in a fresh subprocess (so the peak resident memory is that variant's), and prints the
-wall-clock ratios, their ratios to each other and the peak memory. Usage::
+wall-clock ratios, their ratios to each other, the peak memory, and each Exudyn variant's
+largest difference to the default one. Usage::
 
-    python benchmarks/reference_case.py [--duration-s 20] [--only python|symbolic|lagrange]
+    python benchmarks/reference_case.py [--duration-s 20] [--only VARIANT]
 """
 
 from __future__ import annotations
@@ -29,11 +36,17 @@ import tempfile
 import time
 
 VEHICLE, TRACK = "uz_highspeed_2axle", "curve_R350_h150"
-#: Columns compared between the two Exudyn variants.
+#: Columns compared between the Exudyn variants.
 COMPARED = ("ws1.y", "ws1.yaw", "ws1.right.Q", "ws1.right.Y", "ws1.right.flange", "body.y")
-VARIANTS = {"python": "Exudyn, Python contact functions",
-            "symbolic": "Exudyn, symbolic (C++) contact functions",
-            "lagrange": "Lagrange model (scipy Radau)"}
+#: Exudyn variants: label, solver options (None: the ``curving`` study's).
+EXUDYN = {
+    "default": ("Exudyn, default settings (compiled contacts)", {}),
+    "python": ("Exudyn, all user functions in Python",
+               {"contact_functions": "python", "element_functions": "python"}),
+    "symbolic": ("Exudyn, symbolic (C++) contact functions", {"contact_functions": "symbolic"}),
+    "curving": ("Exudyn, default, the curving study's settings", None),
+}
+VARIANTS = {**{k: v[0] for k, v in EXUDYN.items()}, "lagrange": "Lagrange model (scipy Radau)"}
 
 
 def _peak_mb() -> float:
@@ -57,8 +70,13 @@ def run_variant(variant: str, duration: float, speed_kmh: float, series: str | N
         solve = time.perf_counter() - start
         return {"status": "ok", "simulated_s": float(t[-1]), "solve_s": solve,
                 "total_s": solve, "peak_mb": _peak_mb()}
+    options = EXUDYN[variant][1]
+    if options is None:
+        from studies.registry import load_study_config, study_solver_options
+
+        options = study_solver_options(load_study_config("curving"), "curving")
     result = studies.simulate(VEHICLE, TRACK, speed_kmh=speed_kmh, duration_s=duration,
-                              contact_functions=variant)
+                              **options)
     s = result.summary
     if series:
         import numpy as np
@@ -99,15 +117,22 @@ def main() -> None:
               f" (with post-processing {r['total_s'] / r['simulated_s']:.3f}); peak memory "
               f"{r['peak_mb']:.0f} MB{extra}")
     ratio = {k: r["solve_s"] / r["simulated_s"] for k, r in results.items()}
-    print(f"ratios: symbolic / python = {ratio['symbolic'] / ratio['python']:.2f}, "
-          f"python / lagrange = {ratio['python'] / ratio['lagrange']:.2f}, "
-          f"symbolic / lagrange = {ratio['symbolic'] / ratio['lagrange']:.2f}")
+    print("ratios: " + ", ".join(f"{k} / lagrange = {ratio[k] / ratio['lagrange']:.2f}"
+                                 for k in EXUDYN)
+          + f", python / default = {ratio['python'] / ratio['default']:.2f}"
+          + f", symbolic / default = {ratio['symbolic'] / ratio['default']:.2f}"
+          + f", curving / default = {ratio['curving'] / ratio['default']:.2f}")
     import numpy as np
 
-    py, sym = (np.load(os.path.join(tmp, f"{v}.npz")) for v in ("python", "symbolic"))
-    diffs = ", ".join(f"{k} {np.abs(py[k] - sym[k]).max():.2g} (of {np.abs(py[k]).max():.3g})"
-                      for k in COMPARED)
-    print(f"symbolic vs python, largest difference over the run: {diffs}")
+    ref = np.load(os.path.join(tmp, "default.npz"))
+    for variant in EXUDYN:
+        if variant == "default":
+            continue
+        other = np.load(os.path.join(tmp, f"{variant}.npz"))
+        n = min(len(ref["ws1.y"]), len(other["ws1.y"]))
+        diffs = ", ".join(f"{k} {np.abs(ref[k][:n] - other[k][:n]).max():.2g}"
+                          f" (of {np.abs(ref[k]).max():.3g})" for k in COMPARED)
+        print(f"{variant} vs default, largest difference over the run: {diffs}")
 
 
 if __name__ == "__main__":

@@ -140,6 +140,7 @@ class TraceOps:
     exp = _unary("exp", math.exp)
     cos = _unary("cos", math.cos)
     sin = _unary("sin", math.sin)
+    tanh = _unary("tanh", math.tanh)
 
     @staticmethod
     def abs(x):

@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import math
+from contact.ops import FLOAT
 
 __all__ = ["dry_friction_force"]
 
 
 def dry_friction_force(velocity: float, *, friction_force: float,
-                       regularisation_speed: float) -> float:
+                       regularisation_speed: float, ops=FLOAT) -> float:
     """Regularised Coulomb friction ``T tanh(v / v_reg)`` [N], in the sense of the velocity.
 
     The caller applies it against the relative velocity. ``tanh`` replaces ``sign`` so that
@@ -23,6 +23,8 @@ def dry_friction_force(velocity: float, *, friction_force: float,
         Friction force T [N] when sliding, >= 0.
     regularisation_speed : float
         v_reg [m/s], > 0.
+    ops : namespace
+        Operations backend (:mod:`contact.ops`; a recording backend records the law).
 
     Returns
     -------
@@ -36,4 +38,4 @@ def dry_friction_force(velocity: float, *, friction_force: float,
     """
     if friction_force == 0.0:
         return 0.0
-    return friction_force * math.tanh(velocity / regularisation_speed)
+    return friction_force * ops.tanh(velocity / regularisation_speed)

@@ -15,7 +15,7 @@ them only through ``ops`` (``scale``, ``axpy``, ``norm`` on 3-vectors; ``matvec`
 
 Attributes of an ops namespace
 ------------------------------
-``symbolic`` (bool), ``sqrt``, ``atan``, ``exp``, ``cos``, ``sin``, ``hypot``, ``abs``,
+``symbolic`` (bool), ``sqrt``, ``atan``, ``exp``, ``cos``, ``sin``, ``tanh``, ``hypot``, ``abs``,
 ``min(a, b)``, ``max(a, b)``, ``power(x, p)``,
 ``select(cond, if_true, if_false)``: ``if_true()`` or ``if_false()`` (zero-argument callables),
 ``if_loaded(load, compute, unloaded)``: ``compute()`` if ``load > 0`` else ``unloaded``; only
@@ -40,6 +40,7 @@ class FloatOps:
     exp = staticmethod(math.exp)
     cos = staticmethod(math.cos)
     sin = staticmethod(math.sin)
+    tanh = staticmethod(math.tanh)
     hypot = staticmethod(math.hypot)
     abs = staticmethod(abs)
     min = staticmethod(min)

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from studies.parameters import load_track, load_vehicle
 from studies.plotting import plot_against_speed
-from studies.registry import load_study_config
+from studies.registry import load_study_config, study_solver_options
 from studies.results import json_text, table_csv, write_atomic
 from studies.sweep import Case, run_cases
 from track import Alignment, uncompensated_acceleration
@@ -40,6 +40,7 @@ def first_curve(track: dict) -> dict:
 def study_cases(config: dict) -> list[Case]:
     """The cases of the study design ``config``."""
     cases = []
+    options = study_solver_options(config, "curving")
     for track_name in config["tracks"]:
         track = load_track(track_name)
         curve = first_curve(track)
@@ -47,7 +48,7 @@ def study_cases(config: dict) -> list[Case]:
         for v in config["speeds_kmh"]:
             cases.append(Case(case_id=f"{track_name}_v{int(round(v)):03d}",
                               vehicle=config["vehicle"], track=track_name, speed_kmh=float(v),
-                              duration_s=end / (v * KMH),
+                              duration_s=end / (v * KMH), options=dict(options),
                               labels={"track": track_name, "radius_m": curve["radius"],
                                       "cant_m": curve["cant"]}))
     return cases

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import yaml
 
-from studies.parameters import ParameterError
+from studies.parameters import ParameterError, _suggest
 
 STUDY_DIR = Path(__file__).resolve().parent / "data" / "studies"
 
@@ -62,6 +62,32 @@ def load_study_config(name: str) -> dict:
     if not isinstance(data, dict) or "source" not in data:
         raise ParameterError(f"{path.name}: expected a mapping with a 'source' key")
     return data
+
+
+def study_solver_options(config: dict, name: str) -> dict:
+    """The ``solver`` section of a study design: :class:`vehicle_models.SolverSettings` fields
+    for every run of the study (numerical settings, not physics), validated.
+
+    Raises
+    ------
+    ParameterError
+        An unknown field (with a suggestion) or a value the settings reject.
+    """
+    from vehicle_models.solver_settings import SolverSettings
+
+    options = config.get("solver") or {}
+    if not isinstance(options, dict):
+        raise ParameterError(f"{name}.yaml: solver: expected a mapping of solver settings")
+    known = SolverSettings.option_names()
+    for key in options:
+        if key not in known:
+            raise ParameterError(f"{name}.yaml: solver.{key}: unknown solver setting"
+                                 f"{_suggest(key, known)}")
+    try:
+        SolverSettings(**options)
+    except ValueError as err:
+        raise ParameterError(f"{name}.yaml: {err}") from None
+    return dict(options)
 
 
 def run_study(name: str, out_dir: str | Path | None = None, *, jobs: int | None = None,

@@ -29,10 +29,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 import exudyn as exu
+import exudyn.graphics as graphics
 from exudyn.itemInterface import (LoadForceVector, MarkerBodyRigid,
                                   ObjectConnectorRigidBodySpringDamper, SensorNode)
 from exudyn.rigidBodyUtilities import RigidBodyInertia
 
+from contact.ops import FLOAT
 from contact.wheelset import wheelset_rail_forces
 from track import Alignment, RailIrregularities
 from vehicle_models.body_graphics import car_body_graphics, frame_graphics, wheelset_graphics
@@ -40,8 +42,9 @@ from vehicle_models.compiled_contact import compiled_contacts
 from vehicle_models.joint_frames import AXLE_TO_JOINT_Z, joint_load, joint_state
 from vehicle_models.layout import GRAVITY, Layout, vehicle_layout
 from vehicle_models.solver_settings import SolverSettings
-from vehicle_models.suspension_laws import (bump_stop_force, dry_friction_force,
-                                            linear_stop_force, preload_force)
+from vehicle_models.element_functions import (FEED_SIZE, TangentialFeed, axlebox_stop_law,
+                                              secondary_lateral_law, tangential_law)
+from vehicle_models.symbolic_functions import ESYM_OPS, PackedValues, record_connector
 from vehicle_models.tilt_control import TiltController
 from vehicle_models.track_windows import TrackWindows
 from vehicle_models.wheel_rail import (TrackLocator, contact_parameters,
@@ -49,7 +52,12 @@ from vehicle_models.wheel_rail import (TrackLocator, contact_parameters,
 
 #: Exudyn node types for the rotation coordinates a solver setting may choose.
 NODE_TYPES = {"euler_parameters": exu.NodeType.RotationEulerParameters,
-              "rotation_vector": exu.NodeType.RotationRotationVector}
+              "rotation_vector": exu.NodeType.RotationRotationVector,
+              "tait_bryan": exu.NodeType.RotationRotationVector}  # wheelsets: see _add_body
+
+#: Largest track heading [rad] (from the x axis) for wheelsets on Tait-Bryan angles: their
+#: middle angle is minus the heading, singular at 90 deg (beyond, rotation vectors are used).
+MAX_TAIT_BRYAN_HEADING = math.radians(80.0)
 
 #: Largest heading change along a track that the contact joint frames accept [rad].
 MAX_HEADING_RANGE = math.radians(150.0)
@@ -144,9 +152,16 @@ class VehicleModel:
         #: such a wheelset's yaw is held by the contact alone), while with Euler parameters it
         #: curves (14 s at 100 km/h: -8.16 mm, 28.8 kN flange force). Vehicles, whose
         #: wheelsets the suspension holds, are not affected.
+        #: Tait-Bryan wheelsets only in a vehicle, whose suspension holds them: measured, a
+        #: free single wheelset on Tait-Bryan angles stops as diverged after 0.29 s on straight
+        #: track at 30 km/h (as on rotation vectors in a curve, above).
         self.rotation_coordinates = solver.rotation_coordinates
+        if solver.rotation_coordinates == "tait_bryan" and (
+                max(abs(h_min), abs(h_max)) > MAX_TAIT_BRYAN_HEADING
+                or vehicle.get("layout", "vehicle") == "single_wheelset"):
+            self.rotation_coordinates = "rotation_vector"
         if (vehicle.get("layout", "vehicle") == "single_wheelset" and h_max > h_min
-                and solver.rotation_coordinates == "rotation_vector"):
+                and self.rotation_coordinates == "rotation_vector"):
             self.rotation_coordinates = "euler_parameters"
         self.state = RunState()
         self.SC = exu.SystemContainer()
@@ -156,8 +171,15 @@ class VehicleModel:
         self.sensors: dict[tuple[str, str], int] = {}
         self.steering_links: dict[str, dict] = {}
         self.body_supports: list[dict] = []
+        #: Rotation from the frame of the Exudyn body to the model's body axes, for bodies
+        #: whose Exudyn frame differs (wheelsets on Tait-Bryan angles, see ``_add_body``).
+        self.body_frames: dict[int, np.ndarray] = {}
         self.tilt_controller = None
         self._keep_alive: list = []
+        self.tangential_feed = TangentialFeed(self.alignment, solver.step_s)
+        #: Exudyn's recordings of the symbolic element functions, in the order built (kept
+        #: alive with the model; ``symbolic_functions.evaluate_recorded`` evaluates them).
+        self.element_recordings: list[dict] = []
         try:
             supports = track_support_parameters(track)
         except ValueError as err:
@@ -207,26 +229,60 @@ class VehicleModel:
     def _add_body(self, name: str, mass: float, inertia, x: float, height: float, *,
                   lateral: float = 0.0, spin_radius: float | None = None,
                   spin: bool = True, shapes: list | None = None) -> int:
+        """Add a rigid body (axes: x forward, y left, z up; for a wheelset y is the axle).
+
+        With ``rotation_coordinates == "tait_bryan"`` a wheelset (``spin_radius`` given) is an
+        Exudyn body whose own frame is the joint frame ``(forward, down, axle)``
+        (``AXLE_TO_JOINT_Z``) on Tait-Bryan xyz angles: the axle is the last axis, so the spin
+        is the last angle and the equations do not depend on it (the roll, yaw and spin angles'
+        Jacobian relation involves the first two angles only). A Jacobian computed a few
+        steps earlier thus stays valid as the wheels turn; with rotation vectors or Euler
+        parameters every rotated torque changes with the spin angle (measured on the reference
+        case at 5 ms: 3.2 Newton iterations per step and 472 Jacobians in 20 s, against 2.1 and
+        4 for a non-spinning wheelset). ``_marker`` and the rotation read-outs convert, so the
+        rest of the model keeps the axes above.
+        """
         s, pos, rot, t, l, u = self._pose(x, height, lateral, on_rails=spin_radius is not None)
         v = self.speed
         yaw_rate = v * self.alignment.curvature(s)
         omega = [yaw_rate * u[k] for k in range(3)]
         if spin_radius is not None and spin:
             omega = [omega[k] + v / spin_radius * l[k] for k in range(3)]
+        node_type = NODE_TYPES[self.rotation_coordinates]
+        frame = None
+        inertia_tensor = np.diag(inertia)
+        if spin_radius is not None and self.rotation_coordinates == "tait_bryan":
+            node_type, frame = exu.NodeType.RotationRxyz, AXLE_TO_JOINT_Z
+            rot = rot @ frame
+            inertia_tensor = frame.T @ inertia_tensor @ frame
+            shapes = [graphics.Move(shape, [0.0, 0.0, 0.0], frame.T) for shape in shapes or []]
         body = self.mbs.CreateRigidBody(
-            inertia=RigidBodyInertia(mass=mass, inertiaTensor=np.diag(inertia)),
+            inertia=RigidBodyInertia(mass=mass, inertiaTensor=inertia_tensor),
             referencePosition=pos, referenceRotationMatrix=rot,
             initialVelocity=[v * t[k] for k in range(3)], initialAngularVelocity=omega,
-            gravity=[0.0, 0.0, -GRAVITY], nodeType=NODE_TYPES[self.rotation_coordinates],
+            gravity=[0.0, 0.0, -GRAVITY], nodeType=node_type,
             graphicsDataList=shapes or [])
         self.bodies[name] = body
         self.nodes[name] = self.mbs.GetObject(body)["nodeNumber"]
+        if frame is not None:
+            self.body_frames[body] = frame
         return body
 
     def _marker(self, body: int, position, rotation=None) -> int:
-        rot = np.eye(3) if rotation is None else rotation
+        """Rigid marker at ``position`` [m] with joint axes ``rotation`` in the body's axes."""
+        rot = np.eye(3) if rotation is None else np.asarray(rotation, dtype=float)
+        frame = self.body_frames.get(body)
+        if frame is not None:  # to the Exudyn body's own frame
+            position, rot = frame.T @ np.asarray(position, dtype=float), frame.T @ rot
         return self.mbs.AddMarker(MarkerBodyRigid(
             bodyNumber=body, localHT=exu.HT(rotation=rot, translation=list(position))))
+
+    def node_rotation(self, name: str) -> np.ndarray:
+        """Current rotation matrix (body axes to global, 3x3) of body ``name``."""
+        rot = self.mbs.GetNodeOutput(self.nodes[name], exu.OutputVariableType.RotationMatrix)
+        rot = np.asarray(rot, dtype=float).reshape(3, 3)
+        frame = self.body_frames.get(self.bodies[name])
+        return rot if frame is None else rot @ frame.T
 
     def _connector(self, m0: int, m1: int, *, stiffness=(0,) * 6, damping=(0,) * 6,
                    offset=(0,) * 6, user_function=None) -> int:
@@ -328,7 +384,8 @@ class VehicleModel:
             if stop is not None:
                 m0 = self._marker(frame, (dx, 0.0, r0 - h_frame), AXLE_TO_JOINT_Z)
                 m1 = self._marker(self.bodies[name], (0.0, 0.0, 0.0), AXLE_TO_JOINT_Z)
-                self._connector(m0, m1, user_function=_axlebox_stop_function(stop))
+                self._connector(m0, m1, user_function=self._element_function(
+                    lambda ops: axlebox_stop_law(stop, ops)))
             if self.steering_mode != "standard":
                 self._build_steering_link(name, frame, dx, r0 - h_frame)
 
@@ -379,7 +436,8 @@ class VehicleModel:
             if nonlinear:
                 m0 = self._marker(body, (xb, 0.0, h - h_body))
                 m1 = self._marker(frame, (0.0, 0.0, h - h_frame))
-                self._connector(m0, m1, user_function=_secondary_lateral_function(sec))
+                self._connector(m0, m1, user_function=self._element_function(
+                    lambda ops: secondary_lateral_law(sec, ops)))
 
     def _build_tilt(self) -> None:
         """Forced tilt (seed 000 eq. 12-14): PreStep raises the outer body supports.
@@ -412,19 +470,37 @@ class VehicleModel:
             m1 = self._marker(body, (sign * coupler["end_distance"], 0.0, dz))
             self.state.stations.append(self.initial_station + sign * coupler["end_distance"])
             self._connector(self.ground_contact_marker, m1, user_function=self._coupler_function(
-                len(self.state.stations) - 1, sign * coupler["force"]))
+                len(self.state.stations) - 1, sign * coupler["force"], m1))
 
-    def _coupler_function(self, index: int, force: float):
+    def _coupler_function(self, index: int, force: float, marker: int):
         """Constant ``force`` along the local track tangent (forward for the front coupler
         under traction), so its lateral component in the body follows the coupler angle."""
-        return self._tangential_force_function(index, lambda t, s, speed_along: force)
+        return self._tangential_force_function(index, lambda t, s, speed_along: force, marker)
 
-    def _tangential_force_function(self, index: int, magnitude):
+    def _element_function(self, law):
+        """The connector user function ``law(ops)``: recorded for C++ evaluation with
+        ``solver.element_functions == "symbolic"`` (where ``exudyn.symbolic`` exists), else
+        the Python function (:mod:`vehicle_models.element_functions`)."""
+        if self.solver.element_functions == "symbolic" and ESYM_OPS is not None:
+            function, recorded = record_connector(self.mbs, law(ESYM_OPS))
+            self.element_recordings.append(recorded)
+            return function
+        return law(FLOAT)
+
+    def _tangential_force_function(self, index: int, magnitude, marker: int):
         """Connector user function of a force along the track tangent at the marker's station.
 
         ``magnitude(t, s, speed_along)`` [N] gets the time, the station of the point and its
-        velocity along the tangent; the station is remembered in ``state.stations[index]``.
+        velocity along the tangent (arithmetic only, so that it can be recorded); the station
+        is remembered in ``state.stations[index]``. Symbolic element functions get the track
+        from :class:`~vehicle_models.element_functions.TangentialFeed`; the Python function
+        below projects the point exactly at every call.
         """
+        if self.solver.element_functions == "symbolic" and ESYM_OPS is not None:
+            fed = PackedValues(f"tangential{index}_", FEED_SIZE)
+            self.tangential_feed.add(marker, index, fed, self.state.stations[index])
+            return self._element_function(
+                lambda ops: tangential_law(self._g, magnitude, fed, ops))
         alignment = self.alignment
         stations = self.state.stations
         state_from_joint = self._state_from_joint
@@ -444,12 +520,8 @@ class VehicleModel:
 
     def _relative_yaw(self, body_a: str, body_b: str) -> float:
         """Yaw of ``body_b``'s lateral axis relative to ``body_a``'s axes [rad]."""
-        ra = self.mbs.GetNodeOutput(self.nodes[body_a], exu.OutputVariableType.RotationMatrix)
-        rb = self.mbs.GetNodeOutput(self.nodes[body_b], exu.OutputVariableType.RotationMatrix)
-        # row-major 3x3: column j of R is (R[j], R[3 + j], R[6 + j])
-        lat_b = (rb[1], rb[4], rb[7])
-        x_a = (ra[0], ra[3], ra[6])
-        y_a = (ra[1], ra[4], ra[7])
+        ra, rb = self.node_rotation(body_a), self.node_rotation(body_b)
+        lat_b, x_a, y_a = rb[:, 1], ra[:, 0], ra[:, 1]
         return math.atan2(-sum(lat_b[k] * x_a[k] for k in range(3)),
                           sum(lat_b[k] * y_a[k] for k in range(3)))
 
@@ -529,7 +601,7 @@ class VehicleModel:
         self.state.stations.append(self.initial_station)
         self._connector(self.ground_contact_marker, m1,
                         user_function=self._speed_function(len(self.state.stations) - 1,
-                                                           stiffness, damping))
+                                                           stiffness, damping, m1))
 
     def _build_sensors(self) -> None:
         kinds = {
@@ -640,14 +712,14 @@ class VehicleModel:
 
         return guide
 
-    def _speed_function(self, index: int, stiffness: float, damping: float):
+    def _speed_function(self, index: int, stiffness: float, damping: float, marker: int):
         s0 = self.initial_station
         speed = self.speed
 
         def driver(t: float, s: float, speed_along: float) -> float:
             return -stiffness * (s - s0 - speed * t) - damping * (speed_along - speed)
 
-        return self._tangential_force_function(index, driver)
+        return self._tangential_force_function(index, driver, marker)
 
     def _pre_step(self, mbs, t: float) -> bool:
         state = self.state
@@ -660,18 +732,28 @@ class VehicleModel:
         if self.solver.progress and t >= state.next_progress:
             print(f"\r  simulated {t:7.2f} s", end="", file=sys.stderr, flush=True)
             state.next_progress = t + 1.0
-        for feed in ("compiled_contacts", "symbolic_contacts"):
-            feeder = self.__dict__.get(feed)
-            if feeder is not None:  # the track under each wheelset (and its axes) for this step
-                feeder.update(mbs, t)
-        limit = self.contact.flange_clearance + self.solver.derailment_lateral_m
-        for index, name in enumerate(self.wheelset_names):
-            p = mbs.GetNodeOutput(self.nodes[name], exu.OutputVariableType.Position)
+        if self.tangential_feed.elements:
+            self.tangential_feed.update(mbs, state.stations)
+        pos_t, vel_t = exu.OutputVariableType.Position, exu.OutputVariableType.Velocity
+        positions = []
+        for name in self.wheelset_names:
+            p = mbs.GetNodeOutput(self.nodes[name], pos_t).tolist()  # floats, not numpy's
             if not all(math.isfinite(c) for c in p):
                 state.status, state.stop_time, state.cause = "diverged", t, f"{name}: not finite"
                 return False
+            positions.append(p)
+        compiled = self.__dict__.get("compiled_contacts")
+        if compiled is not None:  # the track under each wheelset for this step
+            compiled.update(positions, [mbs.GetNodeOutput(self.nodes[name], vel_t).tolist()
+                                        for name in self.wheelset_names])
+        symbolic = self.__dict__.get("symbolic_contacts")
+        if symbolic is not None:  # the track under each wheelset and its axes for this step
+            symbolic.update(mbs, t)
+        limit = self.contact.flange_clearance + self.solver.derailment_lateral_m
+        for index, (name, p) in enumerate(zip(self.wheelset_names, positions)):
             origin, _, lateral, _ = self.alignment.frame(state.stations[index])
-            y = sum((p[k] - origin[k]) * lateral[k] for k in range(3))
+            y = ((p[0] - origin[0]) * lateral[0] + (p[1] - origin[1]) * lateral[1]
+                 + (p[2] - origin[2]) * lateral[2])
             if abs(y) > limit:
                 state.status, state.stop_time = "derailed", t
                 state.cause = (f"{name} lateral displacement {y * 1e3:.1f} mm exceeds flange "
@@ -724,37 +806,11 @@ class VehicleModel:
             print(file=sys.stderr)
 
     def sensor_data(self, name: str, kind: str) -> np.ndarray:
-        """Recorded samples of a node quantity: array (n, 1 + components), first column t."""
-        return np.asarray(self.mbs.GetSensorStoredData(self.sensors[(name, kind)]))
-
-
-def _secondary_lateral_function(sec: dict):
-    """User function of the nonlinear lateral body-bogie element (joint axes = body axes)."""
-    stop = sec.get("lateral_bump_stop")
-    preload = sec["lateral_preload"]
-    friction = sec["lateral_friction_force"]
-    v_reg = sec["friction_regularisation_speed"]
-
-    def lateral(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity,
-                stiffness, damping, rotJ0, rotJ1, offset):
-        u, v = displacement[1], velocity[1]
-        f = preload_force(u, preload=preload) + dry_friction_force(
-            v, friction_force=friction, regularisation_speed=v_reg)
-        if stop is not None:
-            f += bump_stop_force(u, clearance=stop["clearance"],
-                                 characteristic=stop["characteristic"])
-        return [0.0, f, 0.0, 0.0, 0.0, 0.0]
-
-    return lateral
-
-
-def _axlebox_stop_function(stop: dict):
-    """User function of an axlebox lateral stop (joint z = axle)."""
-    clearance, stiffness = stop["clearance"], stop["stiffness"]
-
-    def axlebox_stop(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity,
-                     k, c, rotJ0, rotJ1, offset):
-        return [0.0, 0.0, linear_stop_force(displacement[2], clearance=clearance,
-                                            stiffness=stiffness), 0.0, 0.0, 0.0]
-
-    return axlebox_stop
+        """Recorded samples of a node quantity: array (n, 1 + components), first column t
+        (rotation matrices row-major, of the body axes of ``_add_body``)."""
+        data = np.asarray(self.mbs.GetSensorStoredData(self.sensors[(name, kind)]))
+        frame = self.body_frames.get(self.bodies.get(name, -1))
+        if kind == "rotation" and frame is not None:
+            rot = data[:, 1:].reshape(-1, 3, 3) @ frame.T
+            data = np.column_stack([data[:, 0], rot.reshape(-1, 9)])
+        return data

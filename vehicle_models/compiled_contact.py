@@ -19,9 +19,9 @@ Inside the function the frame is carried to the wheelset's actual position by
 the tangent from the fed origin. ``xi`` is the prediction's error: micrometres (about
 ``h^2 a``), so the neglected second-order terms are below 1e-12 m, and the forces agree with the
 reference to rounding (``tests/vehicle_models/test_compiled_contact.py``). Everything else is
-the reference's own code, on traced floats: :func:`contact.wheelset.forces_in_global_axes`, the
-joint rotation of :mod:`vehicle_models.joint_frames` (exact sines and cosines of the joint
-angles).
+the reference's own code, on traced floats: :func:`contact.wheelset.forces_in_global_axes` and
+the joint arithmetic of :mod:`vehicle_models.joint_frames` (exact sines and cosines of the
+joint angles).
 
 Tracks with seed 001 supports (the wheelsets roll on track windows,
 :mod:`vehicle_models.track_windows`) and the linearisation keep the reference functions.
@@ -31,10 +31,9 @@ from __future__ import annotations
 
 import math
 
-import exudyn as exu
-
 from contact.compiled import compile_law
 from contact.wheelset import TrackFrame, forces_in_global_axes, frame_ahead
+from vehicle_models.joint_frames import joint_load, joint_state
 
 #: Names of the traced function's arguments: the connector's joint quantities, then the feed.
 _JOINT_INPUTS = ("d_x", "d_y", "d_z", "alpha", "beta", "v_x", "v_y", "v_z", "w_x", "w_y",
@@ -70,18 +69,11 @@ def connector_law(params, joint_rows: tuple, *, spin: bool):
     fn = cache.get(key)
     if fn is not None:
         return fn
-    g = joint_rows
-    to_global = ((g[0], g[1], g[2]), (g[3], g[4], g[5]), (g[6], g[7], g[8]))
-    to_joint = tuple(tuple(-g[3 * j + i] for j in range(3)) for i in range(3))  # -G^T
 
     def law(*args):
         *x, ops = args
-        alpha, beta = x[3], x[4]
-        cb = ops.cos(beta)
-        position = ops.matvec(to_global, tuple(x[0:3]))
-        velocity = ops.matvec(to_global, tuple(x[5:8]))
-        omega = ops.matvec(to_global, tuple(x[8:11]))
-        axle = ops.matvec(to_global, (ops.sin(beta), -ops.sin(alpha) * cb, ops.cos(alpha) * cb))
+        position, velocity, axle, omega = joint_state(joint_rows, x[0:3], x[3:5], x[5:8],
+                                                      x[8:11], ops)
         f = x[11:]
         vec = [tuple(f[3 * i:3 * i + 3]) for i in range(len(_FEED_VECTORS))]
         origin, tangent, lateral, normal, d_tangent, d_lateral, d_normal = vec
@@ -92,7 +84,7 @@ def connector_law(params, joint_rows: tuple, *, spin: bool):
         frame = frame_ahead(fed, rates, along)
         out = forces_in_global_axes(position, velocity, axle, omega, frame, params, ops,
                                     spin_angle=f[29] if spin else None)
-        return ops.matvec(to_joint, out[0:3]) + ops.matvec(to_joint, out[3:6])
+        return joint_load(joint_rows, out[0:3], out[3:6], ops)
 
     law.__name__ = "contact_connector"
     names = _JOINT_INPUTS + _FEED_INPUTS + (("spin_angle",) if spin else ())
@@ -110,13 +102,15 @@ class CompiledContacts:
         self.feeds: list[list[float]] = []
         self.functions: list = []  # the connector user functions, per wheelset
 
-    def _feed(self, index: int, station: float) -> None:
+    def _feed(self, index: int, station: float) -> list[float]:
         model = self.model
         align, irr = model.alignment, model.irregularities
         origin, tangent, lateral, normal = align.frame(station)
         rates = align.frame_rates(station)
-        self.feeds[index][:] = (*origin, *tangent, *lateral, *normal, *rates[0], *rates[1],
-                                *rates[2], *irr.at(station), *irr.slopes(station))
+        feed = self.feeds[index]
+        feed[:] = (*origin, *tangent, *lateral, *normal, *rates[0], *rates[1], *rates[2],
+                   *irr.at(station), *irr.slopes(station))
+        return feed
 
     def function(self, index: int):
         """The connector user function of wheelset ``index``, fed at its initial station."""
@@ -142,24 +136,24 @@ class CompiledContacts:
         self.functions.append(contact)
         return contact
 
-    def update(self, mbs, t: float) -> None:
+    def update(self, positions: list, velocities: list) -> None:
         """PreStep: feed every wheelset's function at the station of its position predicted at
-        the end of the step; also keeps ``model.state.stations`` (the current stations)."""
-        model = self.model
-        stations = model.state.stations
-        project = model.alignment.project
+        the end of the step, from the wheelsets' positions and velocities [m, m/s] at its start
+        (lists of 3 floats, in the order of ``model.wheelset_names``).
+
+        Also keeps ``model.state.stations`` (the current stations, the guesses of the next
+        projection and the stations of the PreStep's derailment check): the fed one less the
+        step's travel along the tangent, ``h v . tangent`` (exact to second order in the step,
+        micrometres of station for an offset along the tangent).
+        """
+        stations = self.model.state.stations
+        project = self.model.alignment.project
         h = self.step
-        pos_t, vel_t = exu.OutputVariableType.Position, exu.OutputVariableType.Velocity
-        for index, name in enumerate(model.wheelset_names):
-            node = model.nodes[name]
-            p = mbs.GetNodeOutput(node, pos_t).tolist()  # floats: numpy scalars are slow
-            v = mbs.GetNodeOutput(node, vel_t).tolist()
-            if not all(math.isfinite(c) for c in p):
-                return  # the PreStep function reports the divergence
-            s = project(p[0], p[1], stations[index])
-            stations[index] = s
-            self._feed(index, project(p[0] + h * v[0], p[1] + h * v[1],
-                                      s + h * math.hypot(v[0], v[1])))
+        for index, (p, v) in enumerate(zip(positions, velocities)):
+            predicted = project(p[0] + h * v[0], p[1] + h * v[1],
+                                stations[index] + h * math.hypot(v[0], v[1]))
+            feed = self._feed(index, predicted)
+            stations[index] = predicted - h * (v[0] * feed[3] + v[1] * feed[4])
 
 
 def compiled_contacts(model) -> CompiledContacts:

@@ -27,15 +27,25 @@ def _rotate(g: tuple, x: float, y: float, z: float) -> Vec:
             g[6] * x + g[7] * y + g[8] * z)
 
 
-def joint_state(g: tuple, displacement, rotation, velocity, angular_velocity
+def joint_state(g: tuple, displacement, rotation, velocity, angular_velocity, ops=None
                 ) -> tuple[Vec, Vec, Vec, Vec]:
-    """Position, velocity, joint-z axis and angular velocity of marker 1 in ``g``'s frame."""
+    """Position, velocity, joint-z axis and angular velocity of marker 1 in ``g``'s frame.
+
+    ``ops``: an operations backend of :mod:`contact.ops` to trace or record the arithmetic
+    (its ``matvec`` skips the zero entries of ``g``); None for plain floats.
+    """
     alpha, beta = rotation[0], rotation[1]
-    cb = math.cos(beta)
-    return (_rotate(g, displacement[0], displacement[1], displacement[2]),
-            _rotate(g, velocity[0], velocity[1], velocity[2]),
-            _rotate(g, math.sin(beta), -math.sin(alpha) * cb, math.cos(alpha) * cb),
-            _rotate(g, angular_velocity[0], angular_velocity[1], angular_velocity[2]))
+    if ops is None:
+        cb = math.cos(beta)
+        return (_rotate(g, displacement[0], displacement[1], displacement[2]),
+                _rotate(g, velocity[0], velocity[1], velocity[2]),
+                _rotate(g, math.sin(beta), -math.sin(alpha) * cb, math.cos(alpha) * cb),
+                _rotate(g, angular_velocity[0], angular_velocity[1], angular_velocity[2]))
+    rows = (tuple(g[0:3]), tuple(g[3:6]), tuple(g[6:9]))
+    cb = ops.cos(beta)
+    return (ops.matvec(rows, tuple(displacement[0:3])), ops.matvec(rows, tuple(velocity[0:3])),
+            ops.matvec(rows, (ops.sin(beta), -ops.sin(alpha) * cb, ops.cos(alpha) * cb)),
+            ops.matvec(rows, tuple(angular_velocity[0:3])))
 
 
 def joint_x_axis(g: tuple, rotation) -> Vec:
@@ -46,10 +56,14 @@ def joint_x_axis(g: tuple, rotation) -> Vec:
     return _rotate(g, cb * cc, ca * sc + sa * sb * cc, sa * sc - ca * sb * cc)
 
 
-def joint_load(g: tuple, force: Vec, moment: Vec) -> list:
-    """Connector return vector for a force and moment (in ``g``'s frame) acting ON marker 1."""
+def joint_load(g: tuple, force: Vec, moment: Vec, ops=None) -> list:
+    """Connector return vector for a force and moment (in ``g``'s frame) acting ON marker 1
+    (``ops`` as in :func:`joint_state`)."""
     fx, fy, fz = force
     mx, my, mz = moment
+    if ops is not None:
+        minus_gt = tuple(tuple(-g[3 * j + i] for j in range(3)) for i in range(3))
+        return ops.matvec(minus_gt, tuple(force)) + ops.matvec(minus_gt, tuple(moment))
     return [-(g[0] * fx + g[3] * fy + g[6] * fz), -(g[1] * fx + g[4] * fy + g[7] * fz),
             -(g[2] * fx + g[5] * fy + g[8] * fz), -(g[0] * mx + g[3] * my + g[6] * mz),
             -(g[1] * mx + g[4] * my + g[7] * mz), -(g[2] * mx + g[5] * my + g[8] * mz)]

@@ -110,7 +110,7 @@ def linearized_system(vehicle: dict, track: dict, *, speed: float,
     # at the initial state, agrees to 1e-12 but fills them with 1e-24 and so can mix the
     # degenerate rigid-body modes)
     settings = SolverSettings(**{**base.as_dict(), "rotation_coordinates": "rotation_vector",
-                                 "contact_functions": "python"})
+                                 "contact_functions": "python", "element_functions": "python"})
     model = VehicleModel(vehicle, track, speed=speed, solver=settings)
     if model.windows is not None or model.rotation_coordinates != "rotation_vector":
         raise IncompatibleParameters(

@@ -5,8 +5,9 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, fields
 
 INTEGRATORS = ("generalized_alpha", "trapezoidal")
-ROTATION_COORDINATES = ("euler_parameters", "rotation_vector")
+ROTATION_COORDINATES = ("tait_bryan", "rotation_vector", "euler_parameters")
 CONTACT_FUNCTIONS = ("compiled", "python", "symbolic")
+ELEMENT_FUNCTIONS = ("symbolic", "python")
 
 
 @dataclass(frozen=True)
@@ -47,8 +48,12 @@ class SolverSettings:
         Length over which wheel-rail contacts (tread and flange) close smoothly from zero force
         [m]; a regularisation for Newton's method, shifting the elastic force by k*l/2.
     rotation_coordinates : str
-        ``euler_parameters`` (four per body plus a constraint) or ``rotation_vector`` (Lie-group
-        rotation vector, three per body).
+        ``tait_bryan`` (default: wheelsets on Tait-Bryan xyz angles with the axle as the last
+        axis, so that their equations do not depend on the spin angle and Newton's Jacobian
+        stays valid as the wheels turn; the other bodies on rotation vectors; on a track whose
+        heading leaves +-80 deg, where the middle angle becomes singular, and for a single
+        wheelset, which no suspension holds, as ``rotation_vector``), ``rotation_vector`` (Lie-group rotation vector, three per body) or
+        ``euler_parameters`` (four per body plus a constraint).
     contact_functions : str
         How the wheel-rail contact connectors evaluate :mod:`contact.wheelset`'s law:
         ``python`` (a Python user function calling
@@ -60,6 +65,11 @@ class SolverSettings:
         :mod:`vehicle_models.linearization`). Recorded results are post-processed with the
         Python law either way. Default ``python``: the symbolic functions reproduce its results
         but run slower (README, section Speed).
+    element_functions : str
+        How the other user-function connectors are evaluated (the nonlinear lateral secondary
+        elements, the axlebox stops, the speed driver and the couplers,
+        :mod:`vehicle_models.element_functions`): ``symbolic`` (recorded once and evaluated in
+        C++, default; Python where ``exudyn.symbolic`` is missing) or ``python``.
     progress : bool
         Print the simulated time to stderr while running.
     """
@@ -75,8 +85,9 @@ class SolverSettings:
     derailment_lateral_m: float = 0.035
     derailment_length_m: float = 2.0
     contact_onset_m: float = 2.0e-5
-    rotation_coordinates: str = "rotation_vector"
+    rotation_coordinates: str = "tait_bryan"
     contact_functions: str = "compiled"
+    element_functions: str = "symbolic"
     progress: bool = False
 
     def __post_init__(self) -> None:
@@ -86,6 +97,9 @@ class SolverSettings:
         if self.rotation_coordinates not in ROTATION_COORDINATES:
             raise ValueError(f"solver rotation_coordinates: expected one of "
                              f"{', '.join(ROTATION_COORDINATES)}, got {self.rotation_coordinates!r}")
+        if self.element_functions not in ELEMENT_FUNCTIONS:
+            raise ValueError(f"solver element_functions: expected one of "
+                             f"{', '.join(ELEMENT_FUNCTIONS)}, got {self.element_functions!r}")
         if self.contact_functions not in CONTACT_FUNCTIONS:
             raise ValueError(f"solver contact_functions: expected one of "
                              f"{', '.join(CONTACT_FUNCTIONS)}, got {self.contact_functions!r}")

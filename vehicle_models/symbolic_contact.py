@@ -38,31 +38,23 @@ their Python contact functions, and without ``exudyn.symbolic`` the model falls 
 
 Speed (README, section Speed): Exudyn 1.13.6 evaluates the recorded expression as a tree, so
 every shared intermediate is evaluated again at each of its uses; vector operations (each
-operand evaluated once) keep that in bounds, but the recorded law is still about six times
-slower per call than the traced Python law (:mod:`contact.compiled`), and a run about 2.7
-times slower. Exudyn also warns of memory allocations in every step (the vector operations).
-Named symbolic vectors are kept at most 6 long: Exudyn 1.13.6 corrupts memory when one of more
-than 7 entries is evaluated.
+operand evaluated once) keep that in bounds, but the recorded law is still about four times
+slower per call than the compiled Python connector (:mod:`vehicle_models.compiled_contact`),
+and the reference case 4.3 times slower. Exudyn also warns of memory allocations in every
+step (the vector operations). Named symbolic vectors are kept at most 6 long
+(:class:`vehicle_models.symbolic_functions.PackedValues`).
 """
 
 from __future__ import annotations
 
-import functools
 import math
 
 import exudyn as exu
 
 from contact.wheelset import (MIN_CREEP_SPEED, WheelsetKinematics, contact_spin,
                               rail_forces_in_basis, wheelset_basis)
-
-esym = getattr(exu, "symbolic", None)
-
-#: Exudyn item type of the contact connectors.
-ITEM_TYPE = "ObjectConnectorRigidBodySpringDamper"
-
-#: Argument names of its ``springForceTorqueUserFunction``.
-_ARGUMENTS = ("mbs", "t", "itemNumber", "displacement", "rotation", "velocity",
-              "angularVelocity", "stiffness", "damping", "rotJ0", "rotJ1", "offset")
+from vehicle_models.symbolic_functions import (ESYM_OPS, PackedValues, esym,
+                                               evaluate_recorded, record_connector)
 
 #: Finite-difference step of the axes' derivatives with respect to the joint angles [rad].
 ANGLE_STEP = 1.0e-6
@@ -71,120 +63,14 @@ ANGLE_STEP = 1.0e-6
 ALONG_TRACK_STEP = 1.0e-3
 
 
-def _is_symbolic(x) -> bool:
-    return esym is not None and isinstance(x, (esym.Real, esym.Vector))
-
-
-def _real(x):
-    return x if isinstance(x, esym.Real) else esym.Real(float(x))
-
-
-def _vec(v):
-    """A symbolic vector from a tuple (the laws write plain tuples)."""
-    return esym.Vector(list(v)) if isinstance(v, tuple) else v
-
-
-def _two(fn_symbolic, fn_float):
-    def op(a, b):
-        if _is_symbolic(a) or _is_symbolic(b):
-            return fn_symbolic(_real(a), _real(b))
-        return fn_float(a, b)
-    return staticmethod(op)
-
-
-class EsymOps:
-    """:mod:`contact.ops` backend recording Exudyn symbolic expressions.
-
-    Branches become ``IfThenElse`` (evaluated lazily in C++), vectors symbolic ``Vector``
-    expressions (each operand evaluated once per vector operation).
-    """
-
-    symbolic = True
-    sqrt = staticmethod(lambda x: esym.sqrt(x) if _is_symbolic(x) else math.sqrt(x))
-    atan = staticmethod(lambda x: esym.atan(x) if _is_symbolic(x) else math.atan(x))
-    exp = staticmethod(lambda x: esym.exp(x) if _is_symbolic(x) else math.exp(x))
-    cos = staticmethod(lambda x: esym.cos(x) if _is_symbolic(x) else math.cos(x))
-    sin = staticmethod(lambda x: esym.sin(x) if _is_symbolic(x) else math.sin(x))
-    abs = staticmethod(lambda x: esym.abs(x) if _is_symbolic(x) else abs(x))
-    min = _two(esym.min if esym else None, min)
-    max = _two(esym.max if esym else None, max)
-    hypot = staticmethod(lambda x, y: (esym.sqrt(x ** 2 + y ** 2)
-                                       if _is_symbolic(x) or _is_symbolic(y) else math.hypot(x, y)))
-
-    @staticmethod
-    def power(x, p):
-        return x ** p
-
-    @staticmethod
-    def select(cond, if_true, if_false):
-        if not _is_symbolic(cond):
-            return if_true() if cond else if_false()
-        a, b = if_true(), if_false()
-        if isinstance(a, tuple):
-            return tuple(esym.IfThenElse(cond, _real(x), _real(y)) for x, y in zip(a, b))
-        return esym.IfThenElse(cond, _real(a), _real(b))
-
-    @staticmethod
-    def if_loaded(load, compute, unloaded):
-        return compute() if _is_symbolic(load) else (compute() if load > 0.0 else unloaded)
-
-    @staticmethod
-    def vector(*components):
-        return esym.Vector(list(components))
-
-    @staticmethod
-    def scale(s, v):
-        return s * _vec(v)
-
-    @staticmethod
-    def axpy(a, x, y):
-        return a * _vec(x) + _vec(y)
-
-    @staticmethod
-    def add(v, w):
-        return _vec(v) + _vec(w)
-
-    @staticmethod
-    def sum(vectors):
-        return functools.reduce(lambda v, w: v + w, [_vec(v) for v in vectors])
-
-    @staticmethod
-    def norm(v):
-        return _vec(v).NormL2()
-
-    @staticmethod
-    def matvec(rows, v):
-        return esym.Matrix([list(row) for row in rows]) * _vec(v)
-
-
-#: The symbolic backend (None without ``exudyn.symbolic``).
-ESYM_OPS = EsymOps() if esym is not None else None
-
-# named scalars fed per wheelset, packed in named vectors of at most 6 entries (Exudyn 1.13.6
-# corrupts memory when a named symbolic vector of more than 7 entries is evaluated)
+# named scalars fed per wheelset (PackedValues)
 _S_KAPPA, _S_COS_PHI, _S_SIN_PHI, _S_ALPHA, _S_BETA = 0, 1, 2, 3, 4
 _S_AN, _S_AN_A, _S_AN_B, _S_UPN, _S_UPN_A, _S_UPN_B = 5, 6, 7, 8, 9, 10
 _S_IRR, _S_SLOPE = 11, 15
 _S_OT, _S_OL, _S_ON = 19, 20, 21  # origin . tangent, lateral, normal
 _S_ROLL_RATE, _S_AN_S, _S_UPN_S = 22, 23, 24  # d/ds of the track roll, a_n and up_n
 _N_SCALARS = 25
-_PACK = 6
 
-
-class _Packed:
-    """Named scalars in named symbolic vectors of at most ``_PACK`` entries."""
-
-    def __init__(self, prefix: str, count: int) -> None:
-        self.count = count
-        self.parts = [esym.Vector(f"{prefix}{i}", [0.0] * min(_PACK, count - i))
-                      for i in range(0, count, _PACK)]
-
-    def __getitem__(self, index: int):
-        return self.parts[index // _PACK][index % _PACK]
-
-    def SetVector(self, values) -> None:  # noqa: N802 (the esym.Vector name)
-        for i, part in enumerate(self.parts):
-            part.SetVector(list(values[i * _PACK:(i + 1) * _PACK]))
 
 # named 3-vectors fed per wheelset
 _VECTORS = ("tangent", "lateral", "normal", "horizontal", "forward", "axle", "up",
@@ -287,7 +173,6 @@ class SymbolicContacts:
         locator = model.locator
         h = self.step
         pos_t, vel_t = exu.OutputVariableType.Position, exu.OutputVariableType.Velocity
-        rot_t = exu.OutputVariableType.RotationMatrix
         for index, name in enumerate(model.wheelset_names):
             node = model.nodes[name]
             p = mbs.GetNodeOutput(node, pos_t)
@@ -298,15 +183,13 @@ class SymbolicContacts:
             stations[index] = s
             speed_along = math.hypot(v[0], v[1])
             predicted = locator.station(p[0] + h * v[0], p[1] + h * v[1], s + h * speed_along)
-            alpha, beta = self._joint_angles(mbs.GetNodeOutput(node, rot_t))
+            alpha, beta = self._joint_angles(tuple(model.node_rotation(name).flatten()))
             self._feed(index, predicted, alpha, beta)
 
     # ------------------------------------------------------------ recording
     def function(self, index: int):
         """The recorded connector function of wheelset ``index``, fed with the design state."""
-        from exudyn.advancedUtilities import ConvertFunctionToSymbolic
-
-        inp = {"scalars": _Packed(f"ws{index}_s", _N_SCALARS)}
+        inp = {"scalars": PackedValues(f"ws{index}_s", _N_SCALARS)}
         for name in _VECTORS:
             inp[name] = esym.Vector(f"ws{index}_{name}", [0.0, 0.0, 0.0])
         self.inputs.append(inp)
@@ -317,24 +200,15 @@ class SymbolicContacts:
         self._feed(index, model.state.stations[index], alpha, beta)
         law = _recorded_law(inp, self.params,
                             getattr(model, "contact_spin_angle", lambda t, angle: angle))
-        recorded = ConvertFunctionToSymbolic(model.mbs, law, "springForceTorqueUserFunction",
-                                             itemTypeName=ITEM_TYPE)
-        fn = esym.UserFunction()
-        fn.SetUserFunctionFromDict(model.mbs, recorded, "springForceTorqueUserFunction", None,
-                                   ITEM_TYPE)
+        fn, recorded = record_connector(model.mbs, law)
         self.functions.append((fn, law, inp, recorded))
         return fn
 
     def evaluate(self, index: int, displacement, rotation, velocity, angular_velocity) -> list:
         """The recorded function of wheelset ``index`` evaluated (from Python) at a joint state,
         with the inputs as last fed (for tests and error estimates)."""
-        recorded = self.functions[index][3]
-        names = ("displacement", "rotation", "velocity", "angularVelocity")
-        values = (displacement, rotation, velocity, angular_velocity)
-        for arg, name in zip(recorded["argList"], _ARGUMENTS):
-            if name in names:
-                arg.SetVector([float(c) for c in values[names.index(name)]])
-        return list(recorded["returnValue"].Evaluate())
+        return evaluate_recorded(self.functions[index][3], 0.0, displacement, rotation, velocity,
+                                 angular_velocity)
 
 
 def _recorded_law(inp: dict, params, spin_angle_of):

@@ -302,7 +302,6 @@ class TrackWindows:
         design = self._design
         stations = self.model.state.stations
         irregularities = self.model.irregularities
-        station = self.station
         depth = self.marker_height
         unbalanced = params.imbalance_mass > 0.0
         contact_spin = self.model.contact_spin_angle

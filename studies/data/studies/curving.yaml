@@ -8,3 +8,12 @@ speeds_kmh: [40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140]
 # each run ends when the car-body centre has covered this share of the first circular curve;
 # the steady values are means over the second half of its stay on the curve
 end_at_curve_share: 0.75
+# Numerical settings of every run (vehicle_models.SolverSettings fields, not physics): the
+# quasi-static curving of this study is resolved by a 5 ms step with Newton's relative
+# tolerance 1e-3. Measured on the reference case (100 km/h on curve_R350_h150, 20 s) against
+# the defaults (2 ms, 1e-4): steady lateral displacement, yaw and flange force within 0.01 %,
+# peak flange force within 0.01 %, peak Y/Q within 1.5 % (the 2 ms and 1 ms runs differ by
+# 0.4 %); 3 times faster (tests/studies/test_curving_settings.py, benchmarks/reference_case.py).
+solver:
+  step_s: 0.005                          # [s] time step
+  newton_relative_tolerance: 1.0e-3      # [-]

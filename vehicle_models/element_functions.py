@@ -1,0 +1,134 @@
+"""Connector user functions of the nonlinear suspension elements and of the forces along the
+track, written once on :mod:`contact.ops`.
+
+Each ``*_law`` returns a ``springForceTorqueUserFunction`` of an
+``ObjectConnectorRigidBodySpringDamper`` (joint quantities in, six values acting as ``-f`` on
+marker 1 out) computing with the given ``ops``: :data:`contact.ops.FLOAT` gives the Python
+function, :data:`vehicle_models.symbolic_functions.ESYM_OPS` the expression recorded for
+Exudyn's C++ evaluation (``SolverSettings(element_functions="symbolic")``, the default; see
+``VehicleModel._element_function``). The characteristics are those of
+:mod:`vehicle_models.suspension_laws`.
+
+The force along the track tangent (:func:`tangential_law`: the speed driver and the couplers)
+needs the track under the marker, which a symbolic function cannot look up: the PreStep
+function feeds it once per step (:class:`TangentialFeed`, at the marker's position predicted at
+the end of the step, as :mod:`vehicle_models.compiled_contact` feeds the contacts), and the
+function carries it to the actual position to first order. The Python function for
+``element_functions="python"`` projects exactly at every call instead
+(``VehicleModel._tangential_force_function``), which is the reference of
+``tests/vehicle_models/test_element_functions.py``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import exudyn as exu
+
+from contact.ops import FLOAT
+from vehicle_models.suspension_laws import (bump_stop_force, dry_friction_force,
+                                            linear_stop_force, preload_force)
+
+
+def secondary_lateral_law(sec: dict, ops=FLOAT):
+    """User function of the nonlinear lateral body-bogie element (joint axes = body axes):
+    pretension, slider friction and bump stop of seed 000 eq. (11) on the joint y axis."""
+    stop = sec.get("lateral_bump_stop")
+    preload = sec["lateral_preload"]
+    friction = sec["lateral_friction_force"]
+    v_reg = sec["friction_regularisation_speed"]
+
+    def lateral(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity,
+                stiffness, damping, rotJ0, rotJ1, offset):
+        u, v = displacement[1], velocity[1]
+        f = preload_force(u, preload=preload, ops=ops) + dry_friction_force(
+            v, friction_force=friction, regularisation_speed=v_reg, ops=ops)
+        if stop is not None:
+            f = f + bump_stop_force(u, clearance=stop["clearance"],
+                                    characteristic=stop["characteristic"], ops=ops)
+        return ops.vector(0.0, f, 0.0, 0.0, 0.0, 0.0)
+
+    return lateral
+
+
+def axlebox_stop_law(stop: dict, ops=FLOAT):
+    """User function of an axlebox lateral stop (joint z = axle)."""
+    clearance, stiffness = stop["clearance"], stop["stiffness"]
+
+    def axlebox_stop(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity,
+                     k, c, rotJ0, rotJ1, offset):
+        f = linear_stop_force(displacement[2], clearance=clearance, stiffness=stiffness, ops=ops)
+        return ops.vector(0.0, 0.0, f, 0.0, 0.0, 0.0)
+
+    return axlebox_stop
+
+
+#: Entries of a :class:`TangentialFeed` vector: origin x, y [m], unit tangent x, y, station [m];
+#: then the tangent's rate along the track x, y [1/m].
+FEED_SIZE = 7
+
+
+def tangential_law(joint_rows: tuple, magnitude, fed, ops=FLOAT):
+    """User function of a force ``magnitude(t, s, speed_along)`` [N] along the horizontal track
+    tangent at the marker (ground marker 0 with joint rotation ``joint_rows``, row-major).
+
+    ``fed`` holds the :data:`FEED_SIZE` values fed by :class:`TangentialFeed` (a list, or for
+    symbolic recording named symbolic values); the station ``s`` and the tangent at the marker
+    are the fed ones carried by ``xi = (p - origin) . tangent``: ``s = s_fed + xi``, tangent
+    ``t + xi dt/ds`` (first order, as :func:`contact.wheelset.frame_ahead`).
+    """
+    g = joint_rows
+
+    def tangential(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity,
+                   k, c, rotJ0, rotJ1, offset):
+        d, v = displacement, velocity
+        px = g[0] * d[0] + g[1] * d[1] + g[2] * d[2]
+        py = g[3] * d[0] + g[4] * d[1] + g[5] * d[2]
+        vx = g[0] * v[0] + g[1] * v[1] + g[2] * v[2]
+        vy = g[3] * v[0] + g[4] * v[1] + g[5] * v[2]
+        xi = (px - fed[0]) * fed[2] + (py - fed[1]) * fed[3]
+        tx, ty = fed[2] + xi * fed[5], fed[3] + xi * fed[6]
+        f = magnitude(t, fed[4] + xi, vx * tx + vy * ty)
+        fx, fy = f * tx, f * ty  # global force on marker 1; return -G^T (fx, fy, 0)
+        return ops.vector(-(g[0] * fx + g[3] * fy), -(g[1] * fx + g[4] * fy),
+                          -(g[2] * fx + g[5] * fy), 0.0, 0.0, 0.0)
+
+    return tangential
+
+
+class TangentialFeed:
+    """PreStep feed of the :func:`tangential_law` functions of one model: for each element the
+    track at the station of its marker's position predicted at the end of the step."""
+
+    def __init__(self, alignment, step: float) -> None:
+        self.alignment = alignment
+        self.step = step
+        self.elements: list[tuple[int, int, object]] = []  # (marker, station index, fed)
+
+    def add(self, marker: int, index: int, fed, station: float) -> None:
+        """Register ``fed`` (with ``SetVector``) for ``marker``, fed now at ``station`` [m];
+        ``index`` is the element's slot in ``state.stations``."""
+        self.elements.append((marker, index, fed))
+        fed.SetVector(self.values(station))
+
+    def values(self, station: float) -> list[float]:
+        """The fed values at ``station`` [m] (see :data:`FEED_SIZE`)."""
+        (x, y, _), (tx, ty, _), _, _ = self.alignment.frame(station)
+        rate = self.alignment.frame_rates(station)[0]
+        return [x, y, tx, ty, station, rate[0], rate[1]]
+
+    def update(self, mbs, stations: list) -> None:
+        """Feed every element from the state at the start of the step; keeps ``stations``
+        (the current station of each marker) up to date."""
+        project = self.alignment.project
+        h = self.step
+        pos_t, vel_t = exu.OutputVariableType.Position, exu.OutputVariableType.Velocity
+        for marker, index, fed in self.elements:
+            p = mbs.GetMarkerOutput(marker, pos_t).tolist()
+            v = mbs.GetMarkerOutput(marker, vel_t).tolist()
+            if not all(math.isfinite(c) for c in p):
+                return  # the PreStep function reports the divergence
+            s = project(p[0], p[1], stations[index])
+            stations[index] = s
+            fed.SetVector(self.values(project(p[0] + h * v[0], p[1] + h * v[1],
+                                              s + h * math.hypot(v[0], v[1]))))
