@@ -180,6 +180,7 @@ class VehicleModel:
         #: Exudyn's recordings of the symbolic element functions, in the order built (kept
         #: alive with the model; ``symbolic_functions.evaluate_recorded`` evaluates them).
         self.element_recordings: list[dict] = []
+        self._position_indices: list[int] | None = None  # ODE2 index of each wheelset node
         try:
             supports = track_support_parameters(track)
         except ValueError as err:
@@ -734,18 +735,24 @@ class VehicleModel:
             state.next_progress = t + 1.0
         if self.tangential_feed.elements:
             self.tangential_feed.update(mbs, state.stations)
-        pos_t, vel_t = exu.OutputVariableType.Position, exu.OutputVariableType.Velocity
+        # all wheelset centres from one read of the coordinates (each GetNodeOutput allocates
+        # an array, and Exudyn warns of allocations in every step from 10 per step on)
+        if self._position_indices is None:
+            self._position_indices = [mbs.GetNodeODE2Index(self.nodes[name])
+                                      for name in self.wheelset_names]
+        total = mbs.systemData.GetODE2CoordinatesTotal()
         positions = []
-        for name in self.wheelset_names:
-            p = mbs.GetNodeOutput(self.nodes[name], pos_t).tolist()  # floats, not numpy's
+        for name, i in zip(self.wheelset_names, self._position_indices):
+            p = total[i:i + 3].tolist()  # floats, not numpy's (several times slower)
             if not all(math.isfinite(c) for c in p):
                 state.status, state.stop_time, state.cause = "diverged", t, f"{name}: not finite"
                 return False
             positions.append(p)
         compiled = self.__dict__.get("compiled_contacts")
         if compiled is not None:  # the track under each wheelset for this step
-            compiled.update(positions, [mbs.GetNodeOutput(self.nodes[name], vel_t).tolist()
-                                        for name in self.wheelset_names])
+            rates = mbs.systemData.GetODE2Coordinates_t()
+            compiled.update(positions, [rates[i:i + 3].tolist()
+                                        for i in self._position_indices])
         symbolic = self.__dict__.get("symbolic_contacts")
         if symbolic is not None:  # the track under each wheelset and its axes for this step
             symbolic.update(mbs, t)
