@@ -10,7 +10,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from studies.plotting import plot_against_speed
-from studies.registry import load_study_config
+from studies.registry import load_study_config, study_solver_options
 from studies.results import json_text, table_csv, write_atomic
 from studies.speed_sweeps import ConfigurationRuns, series, summary_rows
 
@@ -19,9 +19,11 @@ def run(out_dir: Path, *, jobs: int | None = None, progress: bool = True,
         config: dict | None = None) -> dict:
     """Run the study design ``rail_deflection.yaml`` (or ``config``) into ``out_dir``."""
     cfg = config or load_study_config("rail_deflection")
+    options = study_solver_options(cfg, "rail_deflection")
     runs = [ConfigurationRuns(out_dir, "standard", vehicle=cfg["vehicle"], track=track,
                               overrides=(), end_at_curve_share=cfg["end_at_curve_share"],
-                              jobs=jobs, progress=progress) for track in cfg["tracks"]]
+                              jobs=jobs, progress=progress, options=options)
+            for track in cfg["tracks"]]
     speeds = [float(v) for v in cfg["speeds_kmh"]]
     rows = summary_rows(runs, speeds)
     columns = list(rows[0])

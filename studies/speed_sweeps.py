@@ -9,9 +9,11 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
+from typing import Any
 
 from studies.criteria import find_speed_limit
 from studies.parameters import load_track
+from studies.registry import study_solver_options
 from studies.sweep import Case, run_cases
 from track import Alignment
 
@@ -58,11 +60,15 @@ class ConfigurationRuns:
         Worker processes for grid runs.
     progress : bool
         Print per-case progress.
+    options : mapping, optional
+        Solver settings of every run (a study's ``solver`` section).
     """
 
     def __init__(self, out_dir: Path, name: str, *, vehicle: str, track: str,
                  overrides: Sequence[str], end_at_curve_share: float,
-                 jobs: int | None = None, progress: bool = True) -> None:
+                 jobs: int | None = None, progress: bool = True,
+                 options: Mapping[str, Any] | None = None) -> None:
+        self.options = dict(options or {})
         self.out_dir, self.name = out_dir, name
         self.vehicle, self.track, self.overrides = vehicle, track, tuple(overrides)
         self.end_at_curve_share = end_at_curve_share
@@ -75,7 +81,7 @@ class ConfigurationRuns:
                     vehicle=self.vehicle, track=self.track, speed_kmh=float(speed_kmh),
                     duration_s=run_duration(self.track, speed_kmh,
                                             end_at_curve_share=self.end_at_curve_share),
-                    overrides=self.overrides,
+                    overrides=self.overrides, options=dict(self.options),
                     labels={"configuration": self.name, "track": self.track,
                             "speed_kmh": float(speed_kmh)})
 
@@ -156,10 +162,12 @@ def series(rows: Sequence[dict], key: str, *, by: str = "configuration") -> dict
 
 def configuration_runs(out_dir: Path, config: Mapping, *, jobs: int | None,
                        progress: bool) -> tuple[list[ConfigurationRuns], list[float]]:
-    """The configurations of a study design on its track, each run over the speed grid."""
+    """The configurations of a study design on its track, each run over the speed grid (with
+    the design's ``solver`` settings)."""
+    options = study_solver_options(config, config.get("name", "study"))
     runs = [ConfigurationRuns(out_dir, name, vehicle=config["vehicle"], track=config["track"],
                               overrides=ov, end_at_curve_share=config["end_at_curve_share"],
-                              jobs=jobs, progress=progress)
+                              jobs=jobs, progress=progress, options=options)
             for name, ov in config["configurations"].items()]
     speeds = [float(v) for v in config["speeds_kmh"]]
     for r in runs:

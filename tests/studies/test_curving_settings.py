@@ -58,3 +58,17 @@ def test_bad_study_solver_settings_are_parameter_errors(solver, message):
     with pytest.raises(ParameterError, match=message.replace("(", r"\(").replace(")", r"\)")
                        .replace("?", r"\?")):
         study_solver_options({"solver": solver}, "curving")
+
+
+@pytest.mark.parametrize("name", ["steering_wear", "rail_deflection"])
+def test_curving_run_studies_use_their_solver_settings(name):
+    """The other quasi-static curving studies carry the curving settings into every case."""
+    from studies.speed_sweeps import ConfigurationRuns
+
+    config = load_study_config(name)
+    options = study_solver_options(config, name)
+    assert options == load_study_config("curving")["solver"]
+    runs = ConfigurationRuns(None, "standard", vehicle=config["vehicle"],
+                             track=config.get("track") or config["tracks"][0], overrides=(),
+                             end_at_curve_share=config["end_at_curve_share"], options=options)
+    assert runs.case(100.0).options == options

@@ -20,3 +20,12 @@ limits:
 seed_results:                # what seed 000 reports (Fig. 5, section 6)
   speed_limit_kmh: {standard: 70, self_steering: 100, forced: 136}
   wear_reduction: {self_steering: 0.24, forced: 0.50}
+# Numerical settings of every run (vehicle_models.SolverSettings fields, not physics): those of
+# the curving study. Measured against the defaults (2 ms, Newton 1e-4): every speed limit
+# identical (wear 70 / 81.25 / 85 km/h, comfort 83.75, safety 141.25), the runs that stay on
+# the rails within 0.13 % in every tabulated value (max Y/Q 0.11 %, wear 0.01 %), 66 s instead
+# of 157 s on 2 cores. Not for tilt_comfort: its controller acts once per step, and at 5 ms
+# the largest tilt angle moved by 6 %.
+solver:
+  step_s: 0.005                          # [s] time step
+  newton_relative_tolerance: 1.0e-3      # [-]
