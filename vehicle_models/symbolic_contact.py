@@ -40,7 +40,7 @@ Speed (README, section Speed): Exudyn 1.13.6 evaluates the recorded expression a
 every shared intermediate is evaluated again at each of its uses; vector operations (each
 operand evaluated once) keep that in bounds, but the recorded law is still about four times
 slower per call than the compiled Python connector (:mod:`vehicle_models.compiled_contact`),
-and the reference case 4.3 times slower. Exudyn also warns of memory allocations in every
+and the reference case about 4 times slower. Exudyn also warns of memory allocations in every
 step (the vector operations). Named symbolic vectors are kept at most 6 long
 (:class:`vehicle_models.symbolic_functions.PackedValues`).
 """
