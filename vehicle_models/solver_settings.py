@@ -56,15 +56,17 @@ class SolverSettings:
         ``euler_parameters`` (four per body plus a constraint).
     contact_functions : str
         How the wheel-rail contact connectors evaluate :mod:`contact.wheelset`'s law:
-        ``python`` (a Python user function calling
-        :func:`contact.wheelset.wheelset_rail_forces`, the reference) or ``symbolic`` (the
-        same law recorded once with Exudyn's symbolic module and evaluated in C++, its slowly
-        varying inputs fed by the PreStep function: :mod:`vehicle_models.symbolic_contact`).
-        Falls back to ``python`` where the symbolic path does not apply (tracks with seed 001
-        supports, an Exudyn without ``exudyn.symbolic``, the linearisation of
-        :mod:`vehicle_models.linearization`). Recorded results are post-processed with the
-        Python law either way. Default ``python``: the symbolic functions reproduce its results
-        but run slower (README, section Speed).
+        ``compiled`` (default: the whole connector traced once into one float function, its
+        track frame fed by the PreStep function: :mod:`vehicle_models.compiled_contact`),
+        ``python`` (a Python user function projecting the wheelset and calling
+        :func:`contact.wheelset.wheelset_rail_forces` at every call, the reference) or
+        ``symbolic`` (the same law recorded once with Exudyn's symbolic module and evaluated in
+        C++, its slowly varying inputs fed by the PreStep function:
+        :mod:`vehicle_models.symbolic_contact`). Tracks with seed 001 supports and the
+        linearisation of :mod:`vehicle_models.linearization` use ``python``; ``symbolic``
+        falls back to ``python`` without ``exudyn.symbolic``. Recorded results are
+        post-processed with the Python law either way. The three agree to rounding; the
+        symbolic functions run slower (README, section Speed).
     element_functions : str
         How the other user-function connectors are evaluated (the nonlinear lateral secondary
         elements, the axlebox stops, the speed driver and the couplers,
