@@ -180,7 +180,7 @@ class VehicleModel:
         #: Exudyn's recordings of the symbolic element functions, in the order built (kept
         #: alive with the model; ``symbolic_functions.evaluate_recorded`` evaluates them).
         self.element_recordings: list[dict] = []
-        self._position_indices: list[int] | None = None  # ODE2 index of each wheelset node
+        self._position_indices: list[int] = []  # ODE2 index of each wheelset node (Assemble)
         try:
             supports = track_support_parameters(track)
         except ValueError as err:
@@ -341,6 +341,8 @@ class VehicleModel:
         self._build_sensors()
         mbs.SetPreStepUserFunction(self._pre_step)
         mbs.Assemble()
+        self._position_indices = [mbs.GetNodeODE2Index(self.nodes[name])
+                                  for name in self.wheelset_names]
 
     def _stage(self, section: str) -> tuple[dict, tuple, tuple]:
         """A suspension section with its stiffness and damping triples; it must carry load."""
@@ -737,9 +739,6 @@ class VehicleModel:
             self.tangential_feed.update(mbs, state.stations)
         # all wheelset centres from one read of the coordinates (each GetNodeOutput allocates
         # an array, and Exudyn warns of allocations in every step from 10 per step on)
-        if self._position_indices is None:
-            self._position_indices = [mbs.GetNodeODE2Index(self.nodes[name])
-                                      for name in self.wheelset_names]
         total = mbs.systemData.GetODE2CoordinatesTotal()
         positions = []
         for name, i in zip(self.wheelset_names, self._position_indices):
@@ -748,14 +747,14 @@ class VehicleModel:
                 state.status, state.stop_time, state.cause = "diverged", t, f"{name}: not finite"
                 return False
             positions.append(p)
-        compiled = self.__dict__.get("compiled_contacts")
-        if compiled is not None:  # the track under each wheelset for this step
+        feeders = [feeder for feeder in (self.__dict__.get("compiled_contacts"),
+                                         self.__dict__.get("symbolic_contacts"))
+                   if feeder is not None]
+        if feeders:  # the track under each wheelset (and its axes) for this step
             rates = mbs.systemData.GetODE2Coordinates_t()
-            compiled.update(positions, [rates[i:i + 3].tolist()
-                                        for i in self._position_indices])
-        symbolic = self.__dict__.get("symbolic_contacts")
-        if symbolic is not None:  # the track under each wheelset and its axes for this step
-            symbolic.update(mbs, t)
+            velocities = [rates[i:i + 3].tolist() for i in self._position_indices]
+            for feeder in feeders:
+                feeder.update(positions, velocities)
         limit = self.contact.flange_clearance + self.solver.derailment_lateral_m
         for index, (name, p) in enumerate(zip(self.wheelset_names, positions)):
             origin, _, lateral, _ = self.alignment.frame(state.stations[index])

@@ -26,6 +26,7 @@ import math
 import exudyn as exu
 
 from contact.ops import FLOAT
+from vehicle_models.joint_frames import joint_load, rotate
 from vehicle_models.suspension_laws import (bump_stop_force, dry_friction_force,
                                             linear_stop_force, preload_force)
 
@@ -82,16 +83,12 @@ def tangential_law(joint_rows: tuple, magnitude, fed, ops=FLOAT):
     def tangential(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity,
                    k, c, rotJ0, rotJ1, offset):
         d, v = displacement, velocity
-        px = g[0] * d[0] + g[1] * d[1] + g[2] * d[2]
-        py = g[3] * d[0] + g[4] * d[1] + g[5] * d[2]
-        vx = g[0] * v[0] + g[1] * v[1] + g[2] * v[2]
-        vy = g[3] * v[0] + g[4] * v[1] + g[5] * v[2]
+        px, py, _ = rotate(g, d[0], d[1], d[2])
+        vx, vy, _ = rotate(g, v[0], v[1], v[2])
         xi = (px - fed[0]) * fed[2] + (py - fed[1]) * fed[3]
         tx, ty = fed[2] + xi * fed[5], fed[3] + xi * fed[6]
         f = magnitude(t, fed[4] + xi, vx * tx + vy * ty)
-        fx, fy = f * tx, f * ty  # global force on marker 1; return -G^T (fx, fy, 0)
-        return ops.vector(-(g[0] * fx + g[3] * fy), -(g[1] * fx + g[4] * fy),
-                          -(g[2] * fx + g[5] * fy), 0.0, 0.0, 0.0)
+        return ops.vector(*joint_load(g, (f * tx, f * ty, 0.0), (0.0, 0.0, 0.0)))
 
     return tangential
 

@@ -22,7 +22,8 @@ AXLE_TO_JOINT_Z = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
 AXLE_TO_JOINT_Z_ROWS = tuple(float(c) for c in AXLE_TO_JOINT_Z.flatten())
 
 
-def _rotate(g: tuple, x: float, y: float, z: float) -> Vec:
+def rotate(g: tuple, x: float, y: float, z: float) -> Vec:
+    """``g`` (row-major 3x3) times ``(x, y, z)``: arithmetic only, so it can be recorded."""
     return (g[0] * x + g[1] * y + g[2] * z, g[3] * x + g[4] * y + g[5] * z,
             g[6] * x + g[7] * y + g[8] * z)
 
@@ -37,10 +38,10 @@ def joint_state(g: tuple, displacement, rotation, velocity, angular_velocity, op
     alpha, beta = rotation[0], rotation[1]
     if ops is None:
         cb = math.cos(beta)
-        return (_rotate(g, displacement[0], displacement[1], displacement[2]),
-                _rotate(g, velocity[0], velocity[1], velocity[2]),
-                _rotate(g, math.sin(beta), -math.sin(alpha) * cb, math.cos(alpha) * cb),
-                _rotate(g, angular_velocity[0], angular_velocity[1], angular_velocity[2]))
+        return (rotate(g, displacement[0], displacement[1], displacement[2]),
+                rotate(g, velocity[0], velocity[1], velocity[2]),
+                rotate(g, math.sin(beta), -math.sin(alpha) * cb, math.cos(alpha) * cb),
+                rotate(g, angular_velocity[0], angular_velocity[1], angular_velocity[2]))
     rows = (tuple(g[0:3]), tuple(g[3:6]), tuple(g[6:9]))
     cb = ops.cos(beta)
     return (ops.matvec(rows, tuple(displacement[0:3])), ops.matvec(rows, tuple(velocity[0:3])),
@@ -53,7 +54,7 @@ def joint_x_axis(g: tuple, rotation) -> Vec:
     sa, ca = math.sin(rotation[0]), math.cos(rotation[0])
     sb, cb = math.sin(rotation[1]), math.cos(rotation[1])
     sc, cc = math.sin(rotation[2]), math.cos(rotation[2])
-    return _rotate(g, cb * cc, ca * sc + sa * sb * cc, sa * sc - ca * sb * cc)
+    return rotate(g, cb * cc, ca * sc + sa * sb * cc, sa * sc - ca * sb * cc)
 
 
 def joint_load(g: tuple, force: Vec, moment: Vec, ops=None) -> list:

@@ -93,18 +93,14 @@ class SolverSettings:
     progress: bool = False
 
     def __post_init__(self) -> None:
-        if self.integrator not in INTEGRATORS:
-            raise ValueError(f"solver integrator: expected one of {', '.join(INTEGRATORS)}, "
-                             f"got {self.integrator!r}")
-        if self.rotation_coordinates not in ROTATION_COORDINATES:
-            raise ValueError(f"solver rotation_coordinates: expected one of "
-                             f"{', '.join(ROTATION_COORDINATES)}, got {self.rotation_coordinates!r}")
-        if self.element_functions not in ELEMENT_FUNCTIONS:
-            raise ValueError(f"solver element_functions: expected one of "
-                             f"{', '.join(ELEMENT_FUNCTIONS)}, got {self.element_functions!r}")
-        if self.contact_functions not in CONTACT_FUNCTIONS:
-            raise ValueError(f"solver contact_functions: expected one of "
-                             f"{', '.join(CONTACT_FUNCTIONS)}, got {self.contact_functions!r}")
+        for name, choices in (("integrator", INTEGRATORS),
+                              ("rotation_coordinates", ROTATION_COORDINATES),
+                              ("element_functions", ELEMENT_FUNCTIONS),
+                              ("contact_functions", CONTACT_FUNCTIONS)):
+            value = getattr(self, name)
+            if value not in choices:
+                raise ValueError(f"solver {name}: expected one of {', '.join(choices)}, "
+                                 f"got {value!r}")
         for name in ("step_s", "output_step_s", "newton_relative_tolerance",
                      "speed_control_frequency_hz", "derailment_lateral_m"):
             value = getattr(self, name)

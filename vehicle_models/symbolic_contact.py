@@ -49,8 +49,6 @@ from __future__ import annotations
 
 import math
 
-import exudyn as exu
-
 from contact.wheelset import (MIN_CREEP_SPEED, WheelsetKinematics, contact_spin,
                               rail_forces_in_basis, wheelset_basis)
 from vehicle_models.symbolic_functions import (ESYM_OPS, PackedValues, esym,
@@ -165,20 +163,15 @@ class SymbolicContacts:
         for name in _VECTORS:
             inp[name].SetVector(vectors[name])
 
-    def update(self, mbs, t: float) -> None:
-        """PreStep: feed every wheelset's function from the state at the start of the step;
-        also keeps ``model.state.stations`` (the current stations) up to date."""
+    def update(self, positions: list, velocities: list) -> None:
+        """PreStep: feed every wheelset's function from its position and velocity [m, m/s] at
+        the start of the step (lists of 3 floats, in the order of ``model.wheelset_names``,
+        finite); also keeps ``model.state.stations`` (the current stations) up to date."""
         model = self.model
         stations = model.state.stations
         locator = model.locator
         h = self.step
-        pos_t, vel_t = exu.OutputVariableType.Position, exu.OutputVariableType.Velocity
-        for index, name in enumerate(model.wheelset_names):
-            node = model.nodes[name]
-            p = mbs.GetNodeOutput(node, pos_t)
-            v = mbs.GetNodeOutput(node, vel_t)
-            if not all(math.isfinite(c) for c in p):
-                return  # the PreStep function reports the divergence
+        for index, (name, p, v) in enumerate(zip(model.wheelset_names, positions, velocities)):
             s = locator.station(p[0], p[1], stations[index])
             stations[index] = s
             speed_along = math.hypot(v[0], v[1])
