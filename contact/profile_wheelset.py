@@ -58,6 +58,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from contact.creep import creep_coefficients
 from contact.geometry import flange_force
 from contact.ops import FLOAT
@@ -213,6 +215,75 @@ class ProfileContact:
                 math.tan(p[5]), *p[6:14])
             pos += len(PATCH_FEED)
 
+    def _feed_tables(self, side_name: str) -> tuple:
+        """Per table interval ``k`` and direction (0: from shift ``k`` towards ``k + 1``, 1:
+        back), per patch: whether it is present, the near point's height, axle position and
+        radius, their differences to the matched far point times the direction (zero
+        without a match), and the fed values that do not depend on the shift (cached)."""
+        cache = self.__dict__.setdefault("_feed_table_cache", {})
+        if side_name in cache:
+            return cache[side_name]
+        rows = self.points[side_name]
+        m = max(self.n - 1, 1)
+        present = np.zeros((m, 2, PATCHES), dtype=bool)
+        base = np.zeros((m, 2, PATCHES, 3))
+        diff = np.zeros((m, 2, PATCHES, 3))
+        tail = np.zeros((m, 2, PATCHES, len(PATCH_FEED) - 6))
+        for k in range(min(self.n - 1, m)):
+            for d, (near, far, direction) in enumerate(((rows[k], rows[k + 1], 1.0),
+                                                        (rows[k + 1], rows[k], -1.0))):
+                for j in range(PATCHES):
+                    if j >= len(near):
+                        continue
+                    p = near[j]
+                    match = next((q for q in far if abs(q[1] - p[1]) < _SAME_POINT), None)
+                    present[k, d, j] = True
+                    base[k, d, j] = (p[2], p[3], p[4])
+                    if match is not None:
+                        diff[k, d, j] = [(match[i] - p[i]) * direction for i in (2, 3, 4)]
+                    tail[k, d, j] = (math.cos(p[5]), math.sin(p[5]), math.tan(p[5]), *p[6:14])
+        cache[side_name] = present, base, diff, tail
+        return cache[side_name]
+
+    def wheel_feeds(self, side_name: str, shifts) -> np.ndarray:
+        """:meth:`wheel_feed` at many shifts [m]: shape (n, :data:`WHEEL_FEED_SIZE`)."""
+        shifts = np.asarray(shifts, dtype=float)
+        present, base, diff, tail = self._feed_tables(side_name)
+        x = (shifts - self.y0) / self.h
+        k = np.clip(np.floor(x), 0, self.n - 2).astype(int)
+        t = x - k
+        back = t >= 0.5
+        t_near = np.where(back, t - 1.0, t)
+        # the table's roll and its slope (ContactTable.evaluate of roll_rad, derivative=True)
+        table = self.table
+        coef = np.asarray(table.coefficients["roll_rad"], dtype=float).reshape(-1, 4)
+        kr = np.clip(np.trunc((shifts - table.shifts[0]) / table.step), 0,
+                     len(coef) - 1).astype(int)
+        tr = shifts - (table.shifts[0] + kr * table.step)
+        c0, c1, c2, c3 = coef[kr].T
+        roll = c0 + tr * (c1 + tr * (c2 + tr * c3))
+        d_roll = c1 + tr * (2.0 * c2 + 3.0 * tr * c3)
+        inv_h = 1.0 / (self.h * (1.0 + self.params.rolling_radius * np.cos(roll) * d_roll))
+        dy = t_near / inv_h
+        d = back.astype(int)
+        out = np.empty((len(shifts), WHEEL_FEED_SIZE))
+        out[:, 0] = shifts
+        out[:, 1] = np.sin(roll)
+        size = len(PATCH_FEED)
+        absent = np.asarray(self._absent)
+        for j in range(PATCHES):
+            slopes = diff[k, d, j] * inv_h[:, None]
+            values = np.column_stack((base[k, d, j] + slopes * dy[:, None], slopes))
+            values = np.column_stack((values[:, [0, 3, 1, 4, 2, 5]], tail[k, d, j]))
+            out[:, 2 + j * size:2 + (j + 1) * size] = np.where(present[k, d, j][:, None],
+                                                               values, absent)
+        return out
+
+    def feeds(self, y_left, y_right) -> np.ndarray:
+        """:meth:`feed` at many pairs of shifts [m]: shape (n, 2 :data:`WHEEL_FEED_SIZE`)."""
+        return np.column_stack((self.wheel_feeds("left", y_left),
+                                self.wheel_feeds("right", y_right)))
+
     def feed(self, y_left: float, y_right: float) -> list:
         """Both wheels' feed (left then right) at their shifts relative to their rails [m]."""
         out = [0.0] * (2 * WHEEL_FEED_SIZE)
@@ -331,37 +402,42 @@ def profile_forces_in_basis(kin: WheelsetKinematics, params: WheelsetContactPara
                 info.append((load, gamma, vel, force, geometry, coefficients.area))
         parts.extend(wheel_parts)
         if details:
-            wheels[name] = _profile_details(info, speed, p)
+            wheels[name] = _profile_details(info, speed, p, ops)
     total = wheelset_terms(ops.sum(parts) if parts else (0.0,) * 6, kin, p, spin_angle, ops)
     if details:
         return total, wheels
     return total
 
 
-def _profile_details(info, speed, p: WheelsetContactParameters) -> tuple:
-    """Floats only: the wheel's force in the wheelset axes, its total normal force and the
-    values of :data:`PROFILE_DETAIL_KEYS`."""
-    force = [0.0, 0.0, 0.0]
+def _profile_details(info, speed, p: WheelsetContactParameters, ops=FLOAT) -> tuple:
+    """The wheel's force in the wheelset axes, its total normal force and the values of
+    :data:`PROFILE_DETAIL_KEYS` (written on ``ops``: a loaded patch is one whose force the law
+    computed and whose load is positive; the others give zeros)."""
+    force = (0.0, 0.0, 0.0)
     values = []
-    count = 0
+    count = 0.0
     total_load = 0.0
     rail_deflection = 0.0
     for load, gamma, vel, f, geometry, area in info:
-        loaded = f is not None and load > 0.0
-        if loaded:
-            count += 1
-            total_load += load
-            local = FLOAT.matvec(_patch_to_basis(geometry)[:3], f)
-            force = [force[k] + local[k] for k in range(3)]
+        if f is None:  # floats, unloaded: the law computed no force
+            values += [0.0] * len(PATCH_DETAIL_KEYS)
+            continue
+
+        def loaded(load=load, gamma=gamma, vel=vel, f=f, geometry=geometry, area=area):
+            local = ops.matvec(_patch_to_basis(geometry)[:3], f)
             cx, cy, cs = vel[0] / speed, vel[1] / speed, vel[2] / speed
             fx, fy = f[0], f[1]
             patch_area = area * (load / p.reference_normal_force) ** (2.0 / 3.0)
-            rail_deflection += load * math.sin(gamma) / p.rail_lateral_stiffness
-        else:
-            cx = cy = cs = fx = fy = patch_area = 0.0
-        values += [load if loaded else 0.0, gamma if loaded else 0.0, cx, cy, cs, fx, fy,
-                   patch_area, abs(fx * cx) + abs(fy * cy)]
-    return tuple(force), total_load, (float(count),) + tuple(values) + (rail_deflection,)
+            return (*local, load * ops.sin(gamma) / p.rail_lateral_stiffness, load, gamma, cx,
+                    cy, cs, fx, fy, patch_area, ops.abs(fx * cx) + ops.abs(fy * cy))
+
+        patch = ops.select(load > 0.0, loaded, lambda: (0.0,) * 13)
+        count = count + ops.select(load > 0.0, lambda: 1.0, lambda: 0.0)
+        total_load = total_load + patch[4]
+        force = tuple(force[k] + patch[k] for k in range(3))
+        rail_deflection = rail_deflection + patch[3]
+        values += list(patch[4:])
+    return force, total_load, (count,) + tuple(values) + (rail_deflection,)
 
 
 def profile_forces_in_global_axes(position, velocity, axle, angular_velocity,
@@ -370,7 +446,8 @@ def profile_forces_in_global_axes(position, velocity, axle, angular_velocity,
                                   details: bool = False) -> tuple:
     """:func:`contact.wheelset.wheelset_kinematics` then :func:`profile_forces_in_basis`, the
     force and moment (6 values) turned back into global axes; with ``details`` also
-    ``(lateral displacement, {side: (Y, Q, N_total, details...)})`` (floats only)."""
+    ``(lateral displacement, {side: (Y, Q, N_total, details...)})`` (on ``ops``: it can be
+    traced)."""
     basis = wheelset_basis(axle, frame.normal, ops)
     up, forward = basis[0], basis[1]
     kin = wheelset_kinematics(position, velocity, axle, angular_velocity, frame, params, ops,

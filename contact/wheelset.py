@@ -810,6 +810,34 @@ def _global_forces(params: WheelsetContactParameters, spin: bool, details: bool)
     return fn
 
 
+def details_function(params: WheelsetContactParameters, *, spin: bool = False):
+    """The flat float function behind ``wheelset_rail_forces(..., details=True)`` (traced once
+    per parameter set, :mod:`contact.compiled`), for callers that evaluate many states.
+
+    Parameters
+    ----------
+    params : WheelsetContactParameters
+        Frozen into the function.
+    spin : bool
+        Whether the function takes a last argument ``spin_angle`` [rad] (the imbalance force).
+
+    Returns
+    -------
+    callable
+        ``f(position (3), velocity (3), axle (3), angular_velocity (3), origin, tangent,
+        lateral, normal, d_lateral, d_normal (3 each), the frame's irregularities and slopes
+        (left lateral, left vertical, right lateral, right vertical, 4 each)[, spin_angle])``
+        returning a tuple: force [N] (3), moment [N m] (3), lateral displacement [m], then for
+        the left and the right wheel ``Y``, ``Q`` [N] and the values of :data:`DETAIL_KEYS`
+        (its ``source`` attribute holds the function's source).
+
+    References
+    ----------
+    Seed 000 eq. (9)-(11), as :func:`wheelset_rail_forces`.
+    """
+    return _global_forces(params, spin, True)
+
+
 def wheelset_rail_forces(position: Vec, velocity: Vec, axle: Vec, angular_velocity: Vec,
                          frame: TrackFrame, params: WheelsetContactParameters, *,
                          spin_angle: float | None = None, details: bool = False):

@@ -56,10 +56,9 @@ Column names and units (i counts wheelsets and bogies from the front, side is le
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from track.irregularities import SLOPE_STEP
 from vehicle_models.layout import GRAVITY
 
 SIDES = ("left", "right")
@@ -73,35 +72,226 @@ def _rotations(model, name: str) -> np.ndarray:
     return model.sensor_data(name, "rotation")[:, 1:].reshape(-1, 3, 3)
 
 
-def _relative_angles(model, name: str, frames: list) -> tuple[np.ndarray, np.ndarray]:
-    """Yaw and roll of a non-spinning body relative to the track frames at its stations."""
-    rot = _rotations(model, name)
-    yaw = np.empty(len(frames))
-    roll = np.empty(len(frames))
-    for k, fr in enumerate(frames):
-        lat_axis = rot[k][:, 1]
-        yaw[k] = math.atan2(-float(np.dot(lat_axis, fr.tangent)), float(np.dot(lat_axis,
-                                                                              fr.lateral)))
-        roll[k] = math.asin(max(-1.0, min(1.0, float(np.dot(lat_axis, fr.normal)))))
-    return yaw, roll
+def dot3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise dot products of arrays of 3-vectors (last axis), summed in the order
+    ``a0 b0 + a1 b1 + a2 b2`` of the scalar code."""
+    return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1] + a[..., 2] * b[..., 2]
 
 
-def _frames_along(model, name: str) -> tuple[np.ndarray, list, np.ndarray]:
+class _AlignmentRows:
+    """:class:`track.Alignment`'s scalar ``_state``, ``frame`` and ``frame_rates`` over
+    arrays of stations, operation for operation (the same IEEE results, so that the columns
+    equal those of the scalar calls bit for bit); it reads the alignment's segment and node
+    arrays."""
+
+    def __init__(self, alignment) -> None:
+        a = alignment
+        self.alignment = a
+        self.s0, self.s1 = np.asarray(a._s0), np.asarray(a._s1)
+        self.k0, self.dk = np.asarray(a._k0), np.asarray(a._dk)
+        self.c0, self.dc = np.asarray(a._c0), np.asarray(a._dc)
+        self.h0 = np.asarray(a._h0)
+        self.off, self.cells = np.asarray(a._node_off), np.asarray(a._cells)
+        self.step, self.inv_step = np.asarray(a._step), np.asarray(a._inv_step)
+        self.nx, self.ny = np.asarray(a._nx), np.asarray(a._ny)
+        self.nc, self.ns = np.asarray(a._nc), np.asarray(a._ns)
+        self.last, self.end = a._last, a._end_s
+        self.inv_2s = a._inv_2s
+
+    @classmethod
+    def of(cls, alignment) -> "_AlignmentRows":
+        rows = alignment.__dict__.get("_recording_rows")
+        if rows is None:
+            rows = alignment.__dict__["_recording_rows"] = cls(alignment)
+        return rows
+
+    def segment(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Inside mask, segment index and local coordinate ``u`` (``Alignment._seg``)."""
+        inside = (s >= 0.0) & (s <= self.end)
+        i = np.minimum(np.searchsorted(self.s1, s, side="right"), self.last)
+        return inside, i, s - self.s0[i]
+
+    def state(self, s: np.ndarray) -> tuple:
+        """``(x, y, cos H, sin H, curvature, cant)`` (``Alignment._state``)."""
+        a = self.alignment
+        inside, i, u = self.segment(s)
+        dk, k0 = self.dk[i], self.k0[i]
+        hd = self.h0[i] + u * (k0 + 0.5 * dk * u)
+        t = u * self.inv_step[i]
+        m = np.minimum(np.floor(np.maximum(t, 0.0)), self.cells[i] - 1)
+        t = t - m
+        k = self.off[i] + m.astype(int)
+        t2 = t * t
+        t3 = t2 * t
+        h01 = 3.0 * t2 - 2.0 * t3
+        h00 = 1.0 - h01
+        h = self.step[i]
+        h10 = h * (t3 - 2.0 * t2 + t)
+        h11 = h * (t3 - t2)
+        k1 = np.minimum(k + 1, len(self.nx) - 1)
+        x = h00 * self.nx[k] + h01 * self.nx[k1] + h10 * self.nc[k] + h11 * self.nc[k1]
+        y = h00 * self.ny[k] + h01 * self.ny[k1] + h10 * self.ns[k] + h11 * self.ns[k1]
+        c, sn = np.cos(hd), np.sin(hd)
+        kappa = k0 + dk * u
+        cant = self.c0[i] + self.dc[i] * u
+        before, d = s < 0.0, s - self.end
+        after = s > self.end
+        zero, one = np.zeros_like(s), np.ones_like(s)
+        x = np.where(before, s, np.where(after, a._end_x + d * a._end_cos, x))
+        y = np.where(before, 0.0, np.where(after, a._end_y + d * a._end_sin, y))
+        c = np.where(before, one, np.where(after, a._end_cos, c))
+        sn = np.where(before, zero, np.where(after, a._end_sin, sn))
+        return (x, y, c, sn, np.where(inside, kappa, 0.0), np.where(inside, cant, 0.0))
+
+    def project(self, x: np.ndarray, y: np.ndarray, guess: np.ndarray) -> np.ndarray | None:
+        """``Alignment.project`` of every point from its own guess (None if one has not
+        converged in 50 steps)."""
+        s = np.array(guess, dtype=float)
+        active = np.arange(len(s))
+        for _ in range(50):
+            px, py, c, sn, k, _ = self.state(s[active])
+            dx, dy = x[active] - px, y[active] - py
+            along = dx * c + dy * sn
+            den = 1.0 - k * (dy * c - dx * sn)
+            den = np.where(den < 0.2, 0.2, den)
+            ds = along / den
+            s[active] += ds
+            active = active[~((-1e-9 < ds) & (ds < 1e-9))]
+            if not len(active):
+                return s
+        return None
+
+    def rates(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``d_lateral`` and ``d_normal`` (``Alignment.frame_rates``), shape (n, 3) each."""
+        inside, i, u = self.segment(s)
+        dk, k0 = self.dk[i], self.k0[i]
+        kappa = k0 + dk * u
+        hd = self.h0[i] + u * (k0 + 0.5 * dk * u)
+        c, sn = np.cos(hd), np.sin(hd)
+        sp = -(self.c0[i] + self.dc[i] * u) * self.inv_2s
+        dsp = -self.dc[i] * self.inv_2s
+        cp = np.sqrt(1.0 - sp * sp)
+        dcp = -sp * dsp / cp
+        d_lateral = np.column_stack((-dcp * sn - cp * kappa * c, dcp * c - cp * kappa * sn,
+                                     dsp))
+        d_normal = np.column_stack((dsp * sn + sp * kappa * c, -dsp * c + sp * kappa * sn,
+                                    dcp))
+        return (np.where(inside[:, None], d_lateral, 0.0),
+                np.where(inside[:, None], d_normal, 0.0))
+
+
+class FramesAlong:
+    """Track frames at many stations, as arrays (row ``k``: :meth:`TrackLocator.frame` of
+    ``stations[k]``, :class:`contact.wheelset.TrackFrame`'s fields, the same floats).
+
+    Attributes
+    ----------
+    origin, tangent, lateral, normal, d_lateral, d_normal : numpy.ndarray, shape (n, 3)
+        [m], [-], [-], [-], [1/m], [1/m].
+    irregularities, slopes : numpy.ndarray, shape (n, 4)
+        Rail irregularities [m] and their slopes along the track [-], in the order of
+        :meth:`track.RailIrregularities.at` (left lateral, left vertical, right lateral,
+        right vertical; :meth:`track.RailIrregularities.sample`, equal to ``at`` to rounding).
+    """
+
+    def __init__(self, locator, stations: np.ndarray) -> None:
+        rows = _AlignmentRows.of(locator.alignment)
+        irregularities = locator.irregularities
+        x, y, c, sn, _, cant = rows.state(stations)
+        sp = -cant * rows.inv_2s  # sin(phi), phi the track roll (Alignment.frame)
+        cp = np.sqrt(1.0 - sp * sp)
+        zero = np.zeros(len(stations))
+        self.origin = np.column_stack((x, y, zero))
+        self.tangent = np.column_stack((c, sn, zero))
+        self.lateral = np.column_stack((-cp * sn, cp * c, sp))
+        self.normal = np.column_stack((sp * sn, -sp * c, cp))
+        self.d_lateral, self.d_normal = rows.rates(stations)
+        self.irregularities = _irregularity_columns(irregularities, stations)
+        if len(irregularities):  # RailIrregularities.slopes: central differences
+            ahead = _irregularity_columns(irregularities, stations + SLOPE_STEP)
+            behind = _irregularity_columns(irregularities, stations - SLOPE_STEP)
+            self.slopes = (ahead - behind) * (0.5 / SLOPE_STEP)
+        else:
+            self.slopes = np.zeros((len(stations), 4))
+
+    def inputs(self) -> np.ndarray:
+        """The fields as the columns of ``contact.wheelset.details_function``'s frame
+        arguments (after the wheelset state): shape (n, 26)."""
+        return np.column_stack((self.origin, self.tangent, self.lateral, self.normal,
+                                self.d_lateral, self.d_normal, self.irregularities,
+                                self.slopes))
+
+
+_IRREGULARITY_KEYS = ("lateral_left", "vertical_left", "lateral_right", "vertical_right")
+
+
+def _irregularity_columns(irregularities, stations: np.ndarray) -> np.ndarray:
+    if not len(irregularities):
+        return np.zeros((len(stations), 4))
+    values = irregularities.sample(stations)
+    return np.column_stack([values[key] for key in _IRREGULARITY_KEYS])
+
+
+def project_along(alignment, x: np.ndarray, y: np.ndarray, first_guess: float) -> np.ndarray:
+    """Stations [m] of the horizontal points ``(x[k], y[k])`` [m] of a path: point ``k``
+    projected (:meth:`track.Alignment.project`) from the station of point ``k - 1``, point 0
+    from ``first_guess``, as point by point, with the same floats.
+
+    All points are projected at once (:class:`_AlignmentRows`), first from their distance
+    along the path, then again from their predecessor's station, repeated for the points
+    whose predecessor's station changed (a different last bit of the starting point can
+    change the last bit of the result) until none changes: then every station is the
+    projection from its predecessor's, the point-by-point recursion. Point by point from the
+    first unsettled point if that takes more than :data:`_ROUNDS` rounds or a projection
+    does not converge.
+    """
+    n = len(x)
+    if n == 0:
+        return np.empty(0)
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    rows = _AlignmentRows.of(alignment)
+    s0 = alignment.project(float(x[0]), float(y[0]), first_guess)
+    path = np.concatenate(([0.0], np.cumsum(np.hypot(np.diff(x), np.diff(y)))))
+    stations = rows.project(x, y, s0 + path)
+    todo = np.arange(1, n)
+    if stations is not None:
+        stations[0] = s0
+        for _ in range(_ROUNDS):
+            if not len(todo):
+                return stations
+            again = rows.project(x[todo], y[todo], stations[todo - 1])
+            if again is None:
+                break
+            changed = todo[again != stations[todo]]
+            stations[todo] = again
+            todo = changed[changed < n - 1] + 1
+    else:
+        stations = np.full(n, s0)
+    first = int(todo[0]) if len(todo) else n
+    for k in range(max(first, 1), n):
+        stations[k] = alignment.project(float(x[k]), float(y[k]), float(stations[k - 1]))
+    return stations
+
+
+#: Rounds of :func:`project_along` before it goes on point by point.
+_ROUNDS = 64
+
+
+def _frames_along(model, name: str) -> tuple[np.ndarray, FramesAlong, np.ndarray]:
     """Stations, track frames and lateral displacements of a body over the samples."""
     pos = model.sensor_data(name, "position")[:, 1:]
-    s_prev = None
-    stations = np.empty(len(pos))
-    frames = []
-    lateral = np.empty(len(pos))
-    for k, p in enumerate(pos):
-        guess = s_prev if s_prev is not None else model.alignment.project(p[0], p[1], 0.0)
-        s = model.locator.station(p[0], p[1], guess)
-        s_prev = s
-        fr = model.locator.frame(s)
-        stations[k] = s
-        frames.append(fr)
-        lateral[k] = sum((p[i] - fr.origin[i]) * fr.lateral[i] for i in range(3))
-    return stations, frames, lateral
+    guess = model.alignment.project(pos[0, 0], pos[0, 1], 0.0) if len(pos) else 0.0
+    stations = project_along(model.locator.alignment, pos[:, 0], pos[:, 1], guess)
+    frames = FramesAlong(model.locator, stations)
+    return stations, frames, dot3(pos - frames.origin, frames.lateral)
+
+
+def _relative_angles(model, name: str, frames: FramesAlong) -> tuple[np.ndarray, np.ndarray]:
+    """Yaw and roll of a non-spinning body relative to the track frames at its stations."""
+    lat_axis = _rotations(model, name)[:, :, 1]
+    yaw = np.arctan2(-dot3(lat_axis, frames.tangent), dot3(lat_axis, frames.lateral))
+    roll = np.arcsin(np.clip(dot3(lat_axis, frames.normal), -1.0, 1.0))
+    return yaw, roll
 
 
 def timeseries(model) -> dict[str, np.ndarray]:
@@ -124,9 +314,10 @@ def timeseries(model) -> dict[str, np.ndarray]:
     stations, frames, lateral = _frames_along(model, lead)
     vel = model.sensor_data(lead, "velocity")[:, 1:]
     out["s"] = stations
-    out["speed"] = np.array([float(np.dot(v, fr.tangent)) for v, fr in zip(vel, frames)])
-    out["track.curvature"] = np.array([model.alignment.curvature(s) for s in stations])
-    out["track.cant"] = np.array([model.alignment.cant(s) for s in stations])
+    out["speed"] = dot3(vel, frames.tangent)
+    along = model.alignment.sample(stations)
+    out["track.curvature"] = along["curvature"]
+    out["track.cant"] = along["cant"]
     if not single:
         yaw, roll = _relative_angles(model, "car_body", frames)
         acc = model.sensor_data("car_body", "acceleration")[:, 1:]
@@ -175,3 +366,9 @@ def outer_rail_value(curvature: float, left: float, right: float) -> float:
     """The value of the rail on the outside of a curve (curvature > 0: a left curve, the
     right rail), or the larger of the two on straight track."""
     return right if curvature > 0.0 else left if curvature < 0.0 else max(left, right)
+
+
+def outer_rail_values(curvature: np.ndarray, left: np.ndarray, right: np.ndarray) -> np.ndarray:
+    """:func:`outer_rail_value` over arrays of samples."""
+    return np.where(curvature > 0.0, right,
+                    np.where(curvature < 0.0, left, np.maximum(left, right)))

@@ -11,9 +11,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from contact.wheelset import wheelset_rail_forces
+from contact.wheelset import DETAIL_KEYS, _frame_inputs, details_function, wheelset_rail_forces
 from vehicle_models.compiled_contact import compiled_contacts
-from vehicle_models.recording import SIDES, _frames_along, _rotations, outer_rail_value
+from vehicle_models.native_code import native_rows
+from vehicle_models.recording import (SIDES, _frames_along, _rotations, dot3,
+                                      outer_rail_values)
 
 #: Per-wheel columns named as the contact law's details (``contact.wheelset.DETAIL_KEYS``).
 _DETAIL_COLUMNS = ("wear_index", "flange_wear_index", "flange_normal_force",
@@ -91,9 +93,26 @@ class ConicalContactKind:
         conical_wheelset_columns(self.model, name, out)
 
 
+def details_rows(params, *, spin: bool, machine_code: bool = True):
+    """``contact.wheelset.details_function`` over the rows of an array of states
+    (:func:`vehicle_models.native_code.native_rows`; cached on ``params``)."""
+    cache = params.__dict__.setdefault("_traced_laws", {})
+    key = ("details_rows", spin, machine_code)
+    if key not in cache:
+        cache[key] = native_rows(details_function(params, spin=spin), machine_code=machine_code)
+    return cache[key]
+
+
+def spin_angles(model, name: str, times: np.ndarray, rot: np.ndarray) -> np.ndarray:
+    """The spin angle the contact law got at every sample (``model.contact_spin_angle``)."""
+    return np.array([model.contact_spin_angle(float(t), model.spin_angle(r))
+                     for t, r in zip(times, rot)])
+
+
 def conical_wheelset_columns(model, name: str, out: dict) -> None:
-    """The ``{name}.*`` columns of a wheelset with the conical contact (moved unchanged
-    from :mod:`vehicle_models.recording`)."""
+    """The ``{name}.*`` columns of a wheelset with the conical contact: the contact law
+    with details (``contact.wheelset.details_function``, the one ``wheelset_rail_forces``
+    evaluates) on every sample at once (:func:`details_rows`)."""
     stations, frames, _ = _frames_along(model, name)
     position = model.sensor_data(name, "position")
     times, pos = position[:, 0], position[:, 1:]
@@ -101,11 +120,7 @@ def conical_wheelset_columns(model, name: str, out: dict) -> None:
     omega = model.sensor_data(name, "angular_velocity")[:, 1:]
     rot = _rotations(model, name)
     n = len(pos)
-    cols = {"y": np.empty(n), "yaw": np.empty(n), "outer_rail_deflection": np.empty(n)}
-    per_side = ("Y", "Q", "flange", "rail_deflection") + _DETAIL_COLUMNS
-    for side in SIDES:
-        for q in per_side:
-            cols[f"{side}.{q}"] = np.empty(n)
+    cols = {}
     unbalanced = model.contact.imbalance_mass > 0.0
     windows = model.windows
     if windows is not None:  # seed 001 track masses: forces relative to the deflected rails
@@ -113,34 +128,54 @@ def conical_wheelset_columns(model, name: str, out: dict) -> None:
         relative, deflection = windows.rail_relative_states(index)
         for key, column in enumerate(("track_lateral", "track_vertical", "track_roll")):
             cols[column] = deflection[:, key]
+        states = np.array([[c for vector in state[:4] for c in vector]
+                           for state in relative]).reshape(n, 12)
+        local = [state[4] for state in relative]
+        inputs = [states, np.array([_frame_inputs(fr) for fr in local]).reshape(n, 26)]
+        axle, tangent, lateral = states[:, 6:9], _column(local, "tangent", n), \
+            _column(local, "lateral", n)
+        shift = deflection[:, 0]
+        params = windows.contact
+    else:
+        axle = rot[:, :, 1]
+        inputs = [pos, vel, axle, omega, frames.inputs()]
+        tangent, lateral = frames.tangent, frames.lateral
+        shift = 0.0
+        params = model.contact
     acc = model.sensor_data(name, "acceleration")[:, 1:]
-    cols["a_lat"] = np.array([float(np.dot(a, fr.lateral)) for a, fr in zip(acc, frames)])
-    cols["a_vert"] = np.array([float(np.dot(a, fr.normal)) for a, fr in zip(acc, frames)])
-    for k in range(n):
-        spin = model.contact_spin_angle(float(times[k]), model.spin_angle(rot[k])) \
-            if unbalanced else None
-        if windows is None:
-            axle = tuple(float(c) for c in rot[k][:, 1])
-            _, _, info = wheelset_rail_forces(tuple(pos[k]), tuple(vel[k]), axle,
-                                              tuple(omega[k]), frames[k], model.contact,
-                                              spin_angle=spin, details=True)
-            shift = 0.0
-        else:
-            _, _, info = wheelset_rail_forces(*relative[k], windows.contact, spin_angle=spin,
-                                              details=True)
-            shift = deflection[k, 0]
-        cols["y"][k] = info["lateral_displacement"] + shift
-        cols["yaw"][k] = info["yaw_angle"]
-        for side in SIDES:
-            wheel = info[side]
-            cols[f"{side}.Y"][k] = wheel["Y"]
-            cols[f"{side}.Q"][k] = wheel["Q"]
-            cols[f"{side}.flange"][k] = wheel["flange_force"]
-            cols[f"{side}.rail_deflection"][k] = wheel["rail_deflection"]
-            for key in _DETAIL_COLUMNS:
-                cols[f"{side}.{key}"][k] = wheel[key]
-        curvature = model.alignment.curvature(stations[k])
-        left, right = info["left"]["rail_deflection"], info["right"]["rail_deflection"]
-        cols["outer_rail_deflection"][k] = outer_rail_value(curvature, left, right)
-    for key, values in cols.items():
-        out[f"{name}.{key}"] = values
+    cols["a_lat"] = dot3(acc, frames.lateral)
+    cols["a_vert"] = dot3(acc, frames.normal)
+    spin = unbalanced and params.imbalance_mass > 0.0
+    if spin:
+        inputs.append(spin_angles(model, name, times, rot)[:, None])
+    rows = details_rows(params, spin=spin, machine_code=model.solver.machine_code)
+    values = rows(np.column_stack(inputs)) if n else np.empty((0, 7 + 2 * _WHEEL_VALUES))
+    cols["y"] = values[:, 6] + shift
+    cols["yaw"] = np.arctan2(-dot3(axle, tangent), dot3(axle, lateral))
+    for i, side in enumerate(SIDES):
+        wheel = values[:, 7 + i * _WHEEL_VALUES:7 + (i + 1) * _WHEEL_VALUES]
+        cols[f"{side}.Y"] = wheel[:, 0]
+        cols[f"{side}.Q"] = wheel[:, 1]
+        cols[f"{side}.flange"] = wheel[:, 2 + DETAIL_KEYS.index("flange_force")]
+        cols[f"{side}.rail_deflection"] = wheel[:, 2 + DETAIL_KEYS.index("rail_deflection")]
+        for key in _DETAIL_COLUMNS:
+            cols[f"{side}.{key}"] = wheel[:, 2 + DETAIL_KEYS.index(key)]
+    cols["outer_rail_deflection"] = outer_rail_values(
+        model.alignment.sample(stations)["curvature"], cols["left.rail_deflection"],
+        cols["right.rail_deflection"])
+    order = (("y", "yaw", "outer_rail_deflection")
+             + tuple(f"{side}.{q}" for side in SIDES for q in _PER_SIDE)
+             + (("track_lateral", "track_vertical", "track_roll") if windows is not None
+                else ()) + ("a_lat", "a_vert"))
+    for key in order:  # the columns' order of the per-sample code (the table's)
+        out[f"{name}.{key}"] = np.ascontiguousarray(cols[key])
+
+
+#: Per-wheel columns, in the table's order.
+_PER_SIDE = ("Y", "Q", "flange", "rail_deflection") + _DETAIL_COLUMNS
+#: Per wheel: ``Y``, ``Q`` and the values of ``DETAIL_KEYS``.
+_WHEEL_VALUES = 2 + len(DETAIL_KEYS)
+
+
+def _column(frames: list, field: str, n: int) -> np.ndarray:
+    return np.array([getattr(fr, field) for fr in frames], dtype=float).reshape(n, 3)

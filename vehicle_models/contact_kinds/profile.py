@@ -22,8 +22,6 @@ lateral deflection ``sum N sin(gamma) / k_l`` [m] (the rail's support along each
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from contact.compiled import compile_law
@@ -36,8 +34,9 @@ from contact.wheelset import TrackFrame, frame_ahead
 from vehicle_models.compiled_contact import (_FEED_INPUTS, _JOINT_INPUTS, CompiledContacts,
                                              joint_connector)
 from vehicle_models.joint_frames import joint_load, joint_state
-from vehicle_models.native_code import native
-from vehicle_models.recording import SIDES, _frames_along, _rotations, outer_rail_value
+from vehicle_models.native_code import native, native_rows
+from vehicle_models.recording import (SIDES, _frames_along, _rotations, dot3,
+                                      outer_rail_values)
 
 _PROFILE_INPUTS = tuple(f"profile{k}" for k in range(2 * WHEEL_FEED_SIZE))
 
@@ -157,55 +156,103 @@ class ProfileContactKind(CompiledContacts):
                                              self.model.contact, feed, FLOAT, details=True)
 
     def wheelset_columns(self, name: str, out: dict) -> None:
-        """The ``{name}.*`` time series of the solved model (see the module docstring)."""
+        """The ``{name}.*`` time series of the solved model (see the module docstring): the
+        traced law with details (:func:`profile_details_law`) on every sample at once, the
+        table fed at every sample's shift (:meth:`contact.profile_wheelset.ProfileContact.
+        feeds`)."""
         model = self.model
-        stations, frames, _ = _frames_along(model, name)
+        stations, frames, lateral_shift = _frames_along(model, name)
         pos = model.sensor_data(name, "position")[:, 1:]
         vel = model.sensor_data(name, "velocity")[:, 1:]
         omega = model.sensor_data(name, "angular_velocity")[:, 1:]
-        rot = _rotations(model, name)
+        axle = _rotations(model, name)[:, :, 1]
         acc = model.sensor_data(name, "acceleration")[:, 1:]
         n = len(pos)
-        keys = ("Y", "Q", "normal_force", "flange_normal_force", "contact_angle", "flange",
-                "wear_index", "flange_wear_index") + PROFILE_DETAIL_KEYS
-        cols = {"y": np.empty(n), "yaw": np.empty(n), "outer_rail_deflection": np.zeros(n)}
-        for side in SIDES:
-            for q in keys:
-                cols[f"{side}.{q}"] = np.zeros(n)
-        cols["a_lat"] = np.array([float(np.dot(a, fr.lateral)) for a, fr in zip(acc, frames)])
-        cols["a_vert"] = np.array([float(np.dot(a, fr.normal)) for a, fr in zip(acc, frames)])
+        feed = self.profile.feeds(lateral_shift - frames.irregularities[:, 0],
+                                  lateral_shift - frames.irregularities[:, 2])
+        rows = profile_details_law(model.contact, machine_code=model.solver.machine_code)
+        values = rows(np.column_stack((pos, vel, axle, omega, frames.inputs(), feed))) if n \
+            else np.empty((0, 7 + 2 * _WHEEL_VALUES))
+        cols = {"y": values[:, 6],
+                "yaw": np.arctan2(-dot3(axle, frames.tangent), dot3(axle, frames.lateral)),
+                "outer_rail_deflection": None}
         stride = len(PATCH_DETAIL_KEYS)
-        for k in range(n):
-            axle = tuple(float(c) for c in rot[k][:, 1])
-            _, (lateral, wheels) = self.details_at(tuple(pos[k]), tuple(vel[k]), axle,
-                                                   tuple(omega[k]), frames[k])
-            cols["y"][k] = lateral
-            cols["yaw"][k] = math.atan2(-float(np.dot(axle, frames[k].tangent)),
-                                        float(np.dot(axle, frames[k].lateral)))
-            for side in SIDES:
-                y_force, q_force, total, values = wheels[side]
-                cols[f"{side}.Y"][k] = y_force
-                cols[f"{side}.Q"][k] = q_force
-                cols[f"{side}.normal_force"][k] = total
-                for key, value in zip(PROFILE_DETAIL_KEYS, values):
-                    cols[f"{side}.{key}"][k] = value
-                flange_n = flange_lateral = wear = flange_wear = angle = 0.0
-                for j in range(PATCHES):
-                    load, gamma = values[1 + j * stride], values[2 + j * stride]
-                    wear += values[9 + j * stride]
-                    if load > 0.0:
-                        angle = max(angle, gamma)
-                    if load > 0.0 and gamma > FLANGE_ANGLE_RAD:
-                        flange_n += load
-                        flange_lateral += load * math.sin(gamma)
-                        flange_wear += values[9 + j * stride]
-                cols[f"{side}.flange_normal_force"][k] = flange_n
-                cols[f"{side}.flange"][k] = flange_lateral
-                cols[f"{side}.contact_angle"][k] = angle
-                cols[f"{side}.wear_index"][k] = wear
-                cols[f"{side}.flange_wear_index"][k] = flange_wear
-            cols["outer_rail_deflection"][k] = outer_rail_value(
-                model.alignment.curvature(stations[k]), cols["left.rail_deflection"][k],
-                cols["right.rail_deflection"][k])
-        for key, values in cols.items():
-            out[f"{name}.{key}"] = values
+        for i, side in enumerate(SIDES):
+            wheel = values[:, 7 + i * _WHEEL_VALUES:7 + (i + 1) * _WHEEL_VALUES]
+            details = wheel[:, 3:]
+            flange_n = flange_lateral = wear = flange_wear = angle = np.zeros(n)
+            for j in range(PATCHES):
+                load, gamma = details[:, 1 + j * stride], details[:, 2 + j * stride]
+                wear = wear + details[:, 9 + j * stride]
+                angle = np.where(load > 0.0, np.maximum(angle, gamma), angle)
+                steep = (load > 0.0) & (gamma > FLANGE_ANGLE_RAD)
+                flange_n = np.where(steep, flange_n + load, flange_n)
+                flange_lateral = np.where(steep, flange_lateral + load * np.sin(gamma),
+                                          flange_lateral)
+                flange_wear = np.where(steep, flange_wear + details[:, 9 + j * stride],
+                                       flange_wear)
+            side_cols = {"Y": wheel[:, 0], "Q": wheel[:, 1], "normal_force": wheel[:, 2],
+                         "flange_normal_force": flange_n, "contact_angle": angle,
+                         "flange": flange_lateral, "wear_index": wear,
+                         "flange_wear_index": flange_wear}
+            side_cols.update({key: details[:, m] for m, key in enumerate(PROFILE_DETAIL_KEYS)})
+            for key in _SIDE_KEYS:
+                cols[f"{side}.{key}"] = side_cols[key]
+        cols["outer_rail_deflection"] = outer_rail_values(
+            model.alignment.sample(stations)["curvature"], cols["left.rail_deflection"],
+            cols["right.rail_deflection"])
+        cols["a_lat"] = dot3(acc, frames.lateral)
+        cols["a_vert"] = dot3(acc, frames.normal)
+        for key, column in cols.items():
+            out[f"{name}.{key}"] = np.ascontiguousarray(column)
+
+
+#: Per-wheel columns, in the table's order.
+_SIDE_KEYS = ("Y", "Q", "normal_force", "flange_normal_force", "contact_angle", "flange",
+              "wear_index", "flange_wear_index") + PROFILE_DETAIL_KEYS
+#: Per wheel in :func:`profile_details_law`'s values: ``Y``, ``Q``, the total normal force,
+#: the values of ``PROFILE_DETAIL_KEYS``.
+_WHEEL_VALUES = 3 + len(PROFILE_DETAIL_KEYS)
+_STATE_INPUTS = tuple(f"{v}_{k}" for v in ("position", "velocity", "axle", "omega")
+                      for k in "xyz")
+_FRAME_INPUTS = tuple(f"{v}_{k}" for v in ("origin", "tangent", "lateral", "normal",
+                                           "d_lateral", "d_normal") for k in "xyz") + tuple(
+    f"{side}_{kind}_{what}" for what in ("irregularity", "slope")
+    for side in ("left", "right") for kind in ("lateral", "vertical"))
+
+
+def profile_details_law(params, *, machine_code: bool = True):
+    """:meth:`ProfileContactKind.details_at`'s law traced into one float function and
+    evaluated over the rows of an array (:func:`vehicle_models.native_code.native_rows`;
+    cached on ``params``): a row is the wheelset's position, velocity, axle and angular
+    velocity (3 each, global), the track frame's fields (``FramesAlong.inputs``) and the
+    table's feed at its shift (``2 WHEEL_FEED_SIZE``); its values the force and moment (6),
+    the lateral displacement, then per wheel (left, right) ``Y``, ``Q``, the total normal
+    force and the values of ``PROFILE_DETAIL_KEYS``."""
+    cache = params.__dict__.setdefault("_traced_laws", {})
+    key = ("profile_details_rows", machine_code)
+    fn = cache.get(key)
+    if fn is not None:
+        return fn
+
+    def law(*args):
+        *x, ops = args
+        vectors = [tuple(x[3 * i:3 * i + 3]) for i in range(10)]
+        position, velocity, axle, omega, origin, tangent, lateral, normal, d_lat, d_nrm = \
+            vectors
+        scalars = x[30:38]
+        frame = TrackFrame(origin, tangent, lateral, normal, *scalars[:4], d_lat, d_nrm,
+                           *scalars[4:])
+        out, (shift, wheels) = profile_forces_in_global_axes(
+            position, velocity, axle, omega, frame, params, x[38:38 + len(_PROFILE_INPUTS)],
+            ops, details=True)
+        flat = tuple(out) + (shift,)
+        for side in SIDES:
+            y_force, q_force, total, values = wheels[side]
+            flat += (y_force, q_force, total) + tuple(values)
+        return flat
+
+    law.__name__ = "profile_contact_details"
+    fn = compile_law(law, _STATE_INPUTS + _FRAME_INPUTS + _PROFILE_INPUTS)
+    fn = cache[key] = native_rows(fn, machine_code=machine_code)
+    return fn
