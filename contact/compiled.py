@@ -23,6 +23,7 @@ from __future__ import annotations
 import ast
 import copy
 import math
+from collections.abc import Callable
 
 _ACTIVE: list = []  # the current tracer (a stack of one)
 
@@ -427,7 +428,7 @@ def optimise_source(source: str) -> str:
 
 
 def compile_law(law, argument_names: tuple[str, ...], *, returns_list: bool = False,
-                optimise: bool = True):
+                optimise: bool | Callable[[str], str] = True):
     """The float function of ``law`` traced with :data:`TRACE` and compiled.
 
     ``law(*inputs, ops)`` receives one traced input per name and returns a flat tuple of
@@ -436,7 +437,8 @@ def compile_law(law, argument_names: tuple[str, ...], *, returns_list: bool = Fa
     attribute). Everything else ``law`` depends on is frozen into the function: the caller
     caches it accordingly. ``optimise`` (default): the source passes through
     :func:`optimise_source` (same floats, fewer statements); False keeps the trace as
-    recorded.
+    recorded; a callable replaces :func:`optimise_source` (e.g. one that remembers its
+    results, ``vehicle_models.native_code.cached_optimise``).
     """
     tracer = _Tracer()
     _ACTIVE.append(tracer)
@@ -448,7 +450,9 @@ def compile_law(law, argument_names: tuple[str, ...], *, returns_list: bool = Fa
               + "".join(f"    {line}\n" for line in tracer.blocks[0])
               + (f"    return [{', '.join(_s(v) for v in outputs)}]\n" if returns_list else
                  f"    return ({', '.join(_s(v) for v in outputs)},)\n"))
-    if optimise:
+    if callable(optimise):
+        source = optimise(source)
+    elif optimise:
         source = optimise_source(source)
     namespace = {"_m": math}
     exec(compile(source, f"<traced {getattr(law, '__name__', 'law')}>", "exec"), namespace)

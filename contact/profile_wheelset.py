@@ -58,6 +58,9 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
+from contact import profile_feed
 from contact.creep import creep_coefficients
 from contact.geometry import flange_force
 from contact.ops import FLOAT
@@ -81,9 +84,6 @@ WHEEL_FEED_SIZE = 2 + PATCHES * len(PATCH_FEED)
 #: Rail height fed for an absent patch [m]: far below, it never touches.
 _ABSENT_HEIGHT = -1.0
 
-#: Two table points of neighbouring shifts are the same contact when their wheel positions
-#: differ by less than this [m].
-_SAME_POINT = 1.0e-3
 
 #: Per-patch details of :func:`profile_forces_in_basis`.
 PATCH_DETAIL_KEYS = ("normal_force", "contact_angle", "longitudinal_creepage",
@@ -169,49 +169,42 @@ class ProfileContact:
         """Height of the wheelset centre above the rail tops in the rigid state [m]."""
         return self.table.evaluate("vertical_m", shift)
 
+    def feed_tables(self, *, arrays: bool = False) -> tuple:
+        """The tables of :mod:`contact.profile_feed` (laid out by its index constants): lists
+        and tuples, or with ``arrays`` numpy copies (points padded to ``PATCHES`` per shift,
+        counts as ``int64``) for compiled code."""
+        cache = self.__dict__.setdefault("_feed_tables", {})
+        if arrays in cache:
+            return cache[arrays]
+        left, right = self.points["left"], self.points["right"]
+        tables = [left, [len(row) for row in left], right, [len(row) for row in right],
+                  list(self.table.coefficients["roll_rad"]), self.table.shifts[0],
+                  self.table.step, self.n, self.params.rolling_radius, list(self._absent)]
+        if arrays:
+            for index in (profile_feed.LEFT_POINTS, profile_feed.RIGHT_POINTS):
+                padded = np.zeros((self.n, PATCHES, len(profile_feed.POINT_FIELDS)))
+                for k, row in enumerate(tables[index]):
+                    if row:
+                        padded[k, :len(row)] = row
+                tables[index] = padded
+            for index in (profile_feed.LEFT_COUNTS, profile_feed.RIGHT_COUNTS):
+                tables[index] = np.asarray(tables[index], dtype=np.int64)
+            for index in (profile_feed.ROLL_COEFFICIENTS, profile_feed.ABSENT):
+                tables[index] = np.asarray(tables[index], dtype=float)
+        cache[arrays] = tuple(tables)
+        return cache[arrays]
+
     def wheel_feed(self, side_name: str, shift: float, out: list, start: int) -> None:
         """Write the :data:`WHEEL_FEED_SIZE` values of wheel ``side_name`` at the lateral shift
-        ``shift`` [m] of the wheelset relative to that wheel's rail into ``out[start:]``.
+        ``shift`` [m] of the wheelset relative to that wheel's rail into ``out[start:]``
+        (:func:`contact.profile_feed.wheel_feed`).
 
         Values are interpolated linearly between the two table shifts around ``shift``, a point
         matched in both by its wheel position (else the nearer shift's value, with the slope
         towards the other neighbour when that matches, or zero).
         """
-        rows = self.points[side_name]
-        x = (shift - self.y0) / self.h
-        k = int(math.floor(x))
-        k = 0 if k < 0 else (self.n - 2 if k > self.n - 2 else k)
-        t = x - k
-        near, far = (rows[k], rows[k + 1]) if t < 0.5 else (rows[k + 1], rows[k])
-        t_near = t if t < 0.5 else t - 1.0  # (shift - near shift) / h
-        direction = 1.0 if t < 0.5 else -1.0  # from near towards far, in steps of h
-        roll, d_roll = self.table.evaluate("roll_rad", shift, derivative=True)
-        out[start] = shift
-        out[start + 1] = math.sin(roll)
-        pos = start + 2
-        # slopes against the shift along the rolled axle q = y + r0 sin(phi0(y))
-        inv_h = 1.0 / (self.h * (1.0 + self.params.rolling_radius * math.cos(roll) * d_roll))
-        for j in range(PATCHES):
-            if j >= len(near):
-                out[pos:pos + len(PATCH_FEED)] = self._absent
-                pos += len(PATCH_FEED)
-                continue
-            p = near[j]
-            match = None
-            for q in far:
-                if abs(q[1] - p[1]) < _SAME_POINT:
-                    match = q
-                    break
-            if match is None:
-                slopes = (0.0, 0.0, 0.0)
-            else:
-                slopes = tuple((match[i] - p[i]) * direction * inv_h for i in (2, 3, 4))
-            dy = t_near / inv_h  # (q - q_near) to first order
-            out[pos:pos + len(PATCH_FEED)] = (
-                p[2] + slopes[0] * dy, slopes[0], p[3] + slopes[1] * dy, slopes[1],
-                p[4] + slopes[2] * dy, slopes[2], math.cos(p[5]), math.sin(p[5]),
-                math.tan(p[5]), *p[6:14])
-            pos += len(PATCH_FEED)
+        profile_feed.wheel_feed(self.feed_tables(), 0 if side_name == "left" else 1, shift,
+                                out, start, PATCHES, len(PATCH_FEED))
 
     def feed(self, y_left: float, y_right: float) -> list:
         """Both wheels' feed (left then right) at their shifts relative to their rails [m]."""

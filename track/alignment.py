@@ -61,6 +61,8 @@ from typing import Any
 
 import numpy as np
 
+from track import alignment_tables
+
 __all__ = ["Alignment", "STRAIGHT_RADIUS"]
 
 #: Radius [m] from which a ``curve`` segment counts as straight (seed paper 000).
@@ -267,6 +269,12 @@ class Alignment:
         self._lut = np.minimum(lut, nseg - 1).tolist()
         self._inv_lut = 1.0 / lut_step
         self._lut_max = nlut - 1
+        # the scalar methods' tables (track.alignment_tables; lists: fast to index in Python)
+        self._tables = alignment_tables.tables(
+            self._lut, self._inv_lut, s0, s1, k0, dk, c0, dc, h0, node_off, cells, steps,
+            inv_steps, xs, ys, cs, ss, self._end_s, self._end_x, self._end_y, self._end_cos,
+            self._end_sin, self._inv_2s)
+        self._array_tables = None
 
         # arrays for the vectorised path
         self._a_s0 = np.asarray(s0)
@@ -336,12 +344,7 @@ class Alignment:
     # ------------------------------------------------------------------ scalar fast path
     def _seg(self, s: float) -> int:
         """Index of the segment holding ``0 <= s <= length`` (O(1) lookup)."""
-        i = self._lut[int(s * self._inv_lut)]
-        s1 = self._s1
-        last = self._last
-        while i < last and s >= s1[i]:
-            i += 1
-        return i
+        return alignment_tables.segment(self._tables, s)
 
     def curvature(self, s: float) -> float:
         """Curvature [1/m] at ``s`` [m], positive for a left curve."""
@@ -374,27 +377,7 @@ class Alignment:
 
     def _pos(self, i: int, u: float) -> tuple[float, float]:
         """Interpolated centreline point at local coordinate ``u`` of segment ``i``."""
-        t = u * self._inv_step[i]
-        m = int(t)
-        if m >= self._cells[i]:
-            m = self._cells[i] - 1
-        t -= m
-        k = self._node_off[i] + m
-        t2 = t * t
-        t3 = t2 * t
-        h01 = 3.0 * t2 - 2.0 * t3
-        h00 = 1.0 - h01
-        h = self._step[i]
-        h10 = h * (t3 - 2.0 * t2 + t)
-        h11 = h * (t3 - t2)
-        nx = self._nx
-        ny = self._ny
-        nc = self._nc
-        ns = self._ns
-        return (
-            h00 * nx[k] + h01 * nx[k + 1] + h10 * nc[k] + h11 * nc[k + 1],
-            h00 * ny[k] + h01 * ny[k + 1] + h10 * ns[k] + h11 * ns[k + 1],
-        )
+        return alignment_tables.centre_point(self._tables, i, u)
 
     def position(self, s: float) -> tuple[float, float]:
         """Horizontal centreline point ``(x, y)`` [m] at ``s`` [m]."""
@@ -406,22 +389,22 @@ class Alignment:
         i = self._seg(s)
         return self._pos(i, s - self._s0[i])
 
-    def _state(self, s: float) -> tuple[float, float, float, float, float, float]:
-        """``(x, y, cos H, sin H, curvature, cant)`` at ``s`` in one segment lookup."""
-        if s < 0.0:
-            return (s, 0.0, 1.0, 0.0, 0.0, 0.0)
-        if s > self._end_s:
-            d = s - self._end_s
-            c = self._end_cos
-            sn = self._end_sin
-            return (self._end_x + d * c, self._end_y + d * sn, c, sn, 0.0, 0.0)
-        i = self._seg(s)
-        u = s - self._s0[i]
-        dk = self._dk[i]
-        k0 = self._k0[i]
-        hd = self._h0[i] + u * (k0 + 0.5 * dk * u)
-        x, y = self._pos(i, u)
-        return (x, y, math.cos(hd), math.sin(hd), k0 + dk * u, self._c0[i] + self._dc[i] * u)
+    def _state(self, s: float) -> tuple[float, float, float, float, float, float, float]:
+        """``(x, y, cos H, sin H, curvature, cant, cant rate)`` at ``s`` in one segment
+        lookup (:func:`track.alignment_tables.state`)."""
+        return alignment_tables.state(self._tables, s)
+
+    def tables(self, *, arrays: bool = False) -> tuple:
+        """The alignment's tables (:mod:`track.alignment_tables`): lists, or with ``arrays``
+        numpy copies (integer tables as ``int64``) for compiled code."""
+        if not arrays:
+            return self._tables
+        if self._array_tables is None:
+            integer = {alignment_tables.LUT, alignment_tables.NODE_OFF, alignment_tables.CELLS}
+            self._array_tables = tuple(
+                np.asarray(v, dtype=np.int64 if k in integer else float)
+                if isinstance(v, list) else v for k, v in enumerate(self._tables))
+        return self._array_tables
 
     def frame(
         self, s: float
@@ -446,15 +429,8 @@ class Alignment:
         normal : tuple of 3 float
             Unit normal of the track plane pointing up: ``-sin(phi) n_h + cos(phi) e_z``.
         """
-        x, y, c, sn, _, cant = self._state(s)
-        sp = -cant * self._inv_2s  # sin(phi), phi = track_roll
-        cp = math.sqrt(1.0 - sp * sp)
-        return (
-            (x, y, 0.0),
-            (c, sn, 0.0),
-            (-cp * sn, cp * c, sp),
-            (sp * sn, -sp * c, cp),
-        )
+        f = alignment_tables.frame_values(self._tables, alignment_tables.state(self._tables, s))
+        return (f[0:3], f[3:6], f[6:9], f[9:12])
 
     def frame_rates(
         self, s: float
@@ -475,25 +451,8 @@ class Alignment:
         d_tangent, d_lateral, d_normal : tuple of 3 float
             Per metre of track [1/m]; zero on straight level track (and off its ends).
         """
-        if s < 0.0 or s > self._end_s:
-            zero = (0.0, 0.0, 0.0)
-            return zero, zero, zero
-        i = self._seg(s)
-        u = s - self._s0[i]
-        dk = self._dk[i]
-        k0 = self._k0[i]
-        kappa = k0 + dk * u
-        hd = self._h0[i] + u * (k0 + 0.5 * dk * u)
-        c, sn = math.cos(hd), math.sin(hd)
-        sp = -(self._c0[i] + self._dc[i] * u) * self._inv_2s  # sin(phi)
-        dsp = -self._dc[i] * self._inv_2s
-        cp = math.sqrt(1.0 - sp * sp)
-        dcp = -sp * dsp / cp
-        return (
-            (-kappa * sn, kappa * c, 0.0),
-            (-dcp * sn - cp * kappa * c, dcp * c - cp * kappa * sn, dsp),
-            (dsp * sn + sp * kappa * c, -dsp * c + sp * kappa * sn, dcp),
-        )
+        r = alignment_tables.rate_values(self._tables, alignment_tables.state(self._tables, s))
+        return (r[0:3], r[3:6], r[6:9])
 
     def project(self, x: float, y: float, s_guess: float) -> float:
         """Arc length ``s`` [m] of the centreline point nearest to the horizontal point
@@ -512,28 +471,17 @@ class Alignment:
         RuntimeError
             If the iteration does not converge in 50 steps.
         """
-        s = float(s_guess)
-        state = self._state
-        for _ in range(50):
-            px, py, c, sn, k, _ = state(s)
-            dx = x - px
-            dy = y - py
-            along = dx * c + dy * sn
-            den = 1.0 - k * (dy * c - dx * sn)
-            if den < 0.2:
-                den = 0.2
-            ds = along / den
-            s += ds
-            if -1e-9 < ds < 1e-9:
-                return s
-        raise RuntimeError(
-            f"Alignment.project did not converge for point ({x}, {y}) from s_guess={s_guess}"
-        )
+        s = alignment_tables.project(self._tables, x, y, float(s_guess))
+        if s != s:
+            raise RuntimeError(
+                f"Alignment.project did not converge for point ({x}, {y}) from "
+                f"s_guess={s_guess}")
+        return s
 
     def lateral_offset(self, x: float, y: float, s: float) -> float:
         """Horizontal signed distance [m] of ``(x, y)`` [m] from the centreline point at ``s``
         [m], measured along the horizontal left normal ``n_h`` (positive left)."""
-        px, py, c, sn, _, _ = self._state(s)
+        px, py, c, sn = self._state(s)[0:4]
         return (y - py) * c - (x - px) * sn
 
     # ------------------------------------------------------------------ summaries

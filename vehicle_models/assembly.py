@@ -221,7 +221,8 @@ class VehicleModel:
         self.body_frames: dict[int, np.ndarray] = {}
         self.tilt_controller = None
         self._keep_alive: list = []
-        self.tangential_feed = TangentialFeed(self.alignment, solver.step_s)
+        self.tangential_feed = TangentialFeed(self.alignment, solver.step_s,
+                                              machine_code=solver.machine_code)
         #: Exudyn's recordings of the symbolic element functions, in the order built (kept
         #: alive with the model; ``symbolic_functions.evaluate_recorded`` evaluates them).
         self.element_recordings: list[dict] = []
@@ -781,24 +782,29 @@ class VehicleModel:
         # an array, and Exudyn warns of allocations in every step from 10 per step on)
         current = mbs.systemData.GetODE2Coordinates()
         positions = []
-        for name, i, ref in zip(self.wheelset_names, self._position_indices,
-                                self._position_references):
+        for i, ref in zip(self._position_indices, self._position_references):
             q = current[i:i + 3].tolist()  # floats, not numpy's (several times slower)
             p = [q[0] + ref[0], q[1] + ref[1], q[2] + ref[2]]
-            if not all(math.isfinite(c) for c in p):
+            if not math.isfinite(p[0] + p[1] + p[2]):  # a nan or inf stays in the sum
+                name = self.wheelset_names[len(positions)]
                 state.status, state.stop_time, state.cause = "diverged", t, f"{name}: not finite"
                 return False
             positions.append(p)
+        offsets = None
         if self.contact_kind.fed:  # the track under each wheelset (and its axes) for this step
             rates = mbs.systemData.GetODE2Coordinates_t()
             velocities = [rates[i:i + 3].tolist() for i in self._position_indices]
-            self.contact_kind.update(positions, velocities)
+            offsets = self.contact_kind.update(positions, velocities)
+        if offsets is None:  # lateral offsets at the current stations
+            offsets = []
+            for index, p in enumerate(positions):
+                origin, _, lateral, _ = self.alignment.frame(state.stations[index])
+                offsets.append((p[0] - origin[0]) * lateral[0] + (p[1] - origin[1]) * lateral[1]
+                               + (p[2] - origin[2]) * lateral[2])
         limit = self.contact.flange_clearance + self.solver.derailment_lateral_m
-        for index, (name, p) in enumerate(zip(self.wheelset_names, positions)):
-            origin, _, lateral, _ = self.alignment.frame(state.stations[index])
-            y = ((p[0] - origin[0]) * lateral[0] + (p[1] - origin[1]) * lateral[1]
-                 + (p[2] - origin[2]) * lateral[2])
+        for index, y in enumerate(offsets):
             if abs(y) > limit:
+                name = self.wheelset_names[index]
                 state.status, state.stop_time = "derailed", t
                 state.cause = (f"{name} lateral displacement {y * 1e3:.1f} mm exceeds flange "
                                f"clearance + {self.solver.derailment_lateral_m * 1e3:.0f} mm")

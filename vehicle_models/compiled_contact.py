@@ -30,12 +30,13 @@ Tracks with seed 001 supports (the wheelsets roll on track windows,
 
 from __future__ import annotations
 
-import math
-
 from contact.compiled import compile_law
 from contact.wheelset import TrackFrame, forces_in_global_axes, frame_ahead
+from track.alignment_tables import (CURRENT_STATION, FRAME_SIZE, LATERAL_OFFSET,
+                                     PREDICTED_STATION)
 from vehicle_models.joint_frames import joint_load, joint_state
-from vehicle_models.native_code import native
+from vehicle_models.native_code import cached_optimise, native
+from vehicle_models.track_ahead import track_ahead
 
 #: Names of the traced function's arguments: the connector's joint quantities, then the feed.
 _JOINT_INPUTS = ("d_x", "d_y", "d_z", "alpha", "beta", "v_x", "v_y", "v_z", "w_x", "w_y",
@@ -95,7 +96,8 @@ def connector_law(params, joint_rows: tuple, *, spin: bool, machine_code: bool =
 
     law.__name__ = "contact_connector"
     names = _JOINT_INPUTS + _FEED_INPUTS + (("spin_angle",) if spin else ())
-    fn = compile_law(law, names, returns_list=True)  # Exudyn converts lists fast
+    # Exudyn converts lists fast
+    fn = compile_law(law, names, returns_list=True, optimise=cached_optimise)
     fn = cache[key] = native(fn) if machine_code else fn
     return fn
 
@@ -155,10 +157,22 @@ class CompiledContacts:
         self.functions.append(contact)
         return contact
 
-    def update(self, positions: list, velocities: list) -> None:
+    def _feed_row(self, index: int, row: list) -> None:
+        """Feed wheelset ``index`` from a :class:`~vehicle_models.track_ahead.TrackAhead` row:
+        its frame and rates, and the rail irregularities at its predicted station."""
+        feed = self.feeds[index]
+        feed[0:FRAME_SIZE] = row[0:FRAME_SIZE]
+        irr = self.model.irregularities
+        if len(irr):
+            station = row[PREDICTED_STATION]
+            feed[FRAME_SIZE:] = (*irr.at(station), *irr.slopes(station),
+                                 *irr.curvatures(station))
+
+    def update(self, positions: list, velocities: list) -> list:
         """PreStep: feed every wheelset's function at the station of its position predicted at
         the end of the step, from the wheelsets' positions and velocities [m, m/s] at its start
-        (lists of 3 floats, in the order of ``model.wheelset_names``).
+        (lists of 3 floats, in the order of ``model.wheelset_names``); returns the wheelsets'
+        lateral offsets from the centreline [m] at their current stations.
 
         Also keeps ``model.state.stations`` (the current stations, the guesses of the next
         projection and the stations of the PreStep's derailment check): the fed one less the
@@ -166,16 +180,19 @@ class CompiledContacts:
         micrometres of station for an offset along the tangent). The projection starts from
         that station of the last step plus two steps' travel (the position is a step ahead of
         it, the prediction two): 1.75 instead of 2.33 evaluations of the alignment per
-        projection, measured on the reference case.
+        projection, measured on the reference case. All wheelsets in one call of
+        :meth:`vehicle_models.track_ahead.TrackAhead.rows`.
         """
         stations = self.model.state.stations
-        project = self.model.alignment.project
-        h = self.step
-        for index, (p, v) in enumerate(zip(positions, velocities)):
-            predicted = project(p[0] + h * v[0], p[1] + h * v[1],
-                                stations[index] + 2.0 * h * math.hypot(v[0], v[1]))
-            feed = self._feed(index, predicted)
-            stations[index] = predicted - h * (v[0] * feed[3] + v[1] * feed[4])
+        n = len(positions)
+        rows = track_ahead(self.model).rows(
+            [[*p, *v] for p, v in zip(positions, velocities)], stations[:n])
+        offsets = []
+        for index, row in enumerate(rows):
+            self._feed_row(index, row)
+            stations[index] = row[CURRENT_STATION]
+            offsets.append(row[LATERAL_OFFSET])
+        return offsets
 
 
 def compiled_contacts(model) -> CompiledContacts:

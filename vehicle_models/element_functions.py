@@ -26,9 +26,11 @@ import math
 import exudyn as exu
 
 from contact.ops import FLOAT
+from track.alignment_tables import CURRENT_STATION, PREDICTED_STATION
 from vehicle_models.joint_frames import joint_load, rotate
 from vehicle_models.suspension_laws import (bump_stop_force, dry_friction_force,
                                             linear_stop_force, preload_force)
+from vehicle_models.track_ahead import TrackAhead
 
 
 def secondary_lateral_law(sec: dict, ops=FLOAT):
@@ -95,12 +97,16 @@ def tangential_law(joint_rows: tuple, magnitude, fed, ops=FLOAT):
 
 class TangentialFeed:
     """PreStep feed of the :func:`tangential_law` functions of one model: for each element the
-    track at the station of its marker's position predicted at the end of the step."""
+    track at the station of its marker's position predicted at the end of the step (all
+    elements in one :meth:`vehicle_models.track_ahead.TrackAhead.rows` call; ``machine_code``
+    as ``SolverSettings.machine_code``)."""
 
-    def __init__(self, alignment, step: float) -> None:
+    def __init__(self, alignment, step: float, *, machine_code: bool = True) -> None:
         self.alignment = alignment
         self.step = step
+        self.machine_code = machine_code
         self.elements: list[tuple[int, int, object]] = []  # (marker, station index, fed)
+        self._ahead = None
 
     def add(self, marker: int, index: int, fed, station: float) -> None:
         """Register ``fed`` (with ``SetVector``) for ``marker``, fed now at ``station`` [m];
@@ -117,19 +123,20 @@ class TangentialFeed:
     def update(self, mbs, stations: list) -> None:
         """Feed every element from the state at the start of the step; keeps ``stations``
         (the current station of each marker, one projection per element and step) up to
-        date."""
-        project = self.alignment.project
-        h = self.step
+        date: the station of the position predicted at the end of the step is fed, the
+        current one is that less the step's travel along the tangent (as
+        :meth:`vehicle_models.compiled_contact.CompiledContacts.update`)."""
+        if self._ahead is None:
+            self._ahead = TrackAhead(self.alignment, self.step, machine_code=self.machine_code)
         pos_t, vel_t = exu.OutputVariableType.Position, exu.OutputVariableType.Velocity
-        for marker, index, fed in self.elements:
+        points = []
+        for marker, _, _ in self.elements:
             p = mbs.GetMarkerOutput(marker, pos_t).tolist()
-            v = mbs.GetMarkerOutput(marker, vel_t).tolist()
             if not all(math.isfinite(c) for c in p):
                 return  # the PreStep function reports the divergence
-            # the station predicted at the end of the step (the last one is a step behind);
-            # the current one is that less the step's travel along the tangent (second order
-            # in the step, as CompiledContacts.update)
-            values = self.values(project(p[0] + h * v[0], p[1] + h * v[1],
-                                         stations[index] + 2.0 * h * math.hypot(v[0], v[1])))
-            stations[index] = values[4] - h * (v[0] * values[2] + v[1] * values[3])
-            fed.SetVector(values)
+            points.append(p + mbs.GetMarkerOutput(marker, vel_t).tolist())
+        rows = self._ahead.rows(points, [stations[index] for _, index, _ in self.elements])
+        for (_, index, fed), row in zip(self.elements, rows):
+            stations[index] = row[CURRENT_STATION]
+            fed.SetVector([row[0], row[1], row[3], row[4], row[PREDICTED_STATION],
+                           row[12], row[13]])

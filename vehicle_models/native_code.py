@@ -22,8 +22,10 @@ from __future__ import annotations
 
 import hashlib
 import importlib.util
+import inspect
 import os
 import sys
+import types
 from pathlib import Path
 
 #: Environment variable that switches the machine code off when set to ``0``.
@@ -54,6 +56,28 @@ def _fallback(fn, reason: str):
     return fn
 
 
+def _cached_module(numba, text: str, prefix: str):
+    """The module of the Python source ``text``, written once to ``<prefix>_<hash>.py`` under
+    the cache folder and imported from there (numba's cached machine code finds its module
+    by that file and name)."""
+    digest = hashlib.sha256((numba.__version__ + "\n" + text).encode()).hexdigest()[:24]
+    folder = cache_root() / "native"
+    path = folder / f"{prefix}_{digest}.py"
+    folder.mkdir(parents=True, exist_ok=True)
+    if not path.exists():
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(text, encoding="utf-8")
+        os.replace(tmp, path)
+    name = f"railway_exudyn_{prefix}_{digest}"
+    module = sys.modules.get(name)
+    if module is None:
+        spec = importlib.util.spec_from_file_location(name, path)
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[name] = module
+        spec.loader.exec_module(module)
+    return module
+
+
 def native(fn):
     """``fn`` (a traced function with its ``source``, returning a list) as machine code.
 
@@ -74,22 +98,8 @@ def native(fn):
         head, _, tail = body.rpartition("return [")
         body = head + "return (" + tail[:-1] + ")"
     text = "import math as _m\n\n\n" + body + "\n"
-    digest = hashlib.sha256((numba.__version__ + "\n" + text).encode()).hexdigest()[:24]
-    folder = cache_root() / "native"
-    path = folder / f"traced_{digest}.py"
     try:
-        folder.mkdir(parents=True, exist_ok=True)
-        if not path.exists():
-            tmp = path.with_suffix(f".{os.getpid()}.tmp")
-            tmp.write_text(text, encoding="utf-8")
-            os.replace(tmp, path)
-        name = f"railway_exudyn_traced_{digest}"
-        module = sys.modules.get(name)
-        if module is None:  # numba's cached code finds its module by name
-            spec = importlib.util.spec_from_file_location(name, path)
-            module = importlib.util.module_from_spec(spec)
-            sys.modules[name] = module
-            spec.loader.exec_module(module)
+        module = _cached_module(numba, text, "traced")
         # numpy's error model: a division by zero gives inf/nan (the solver then fails the
         # step) instead of raising inside Exudyn's callback
         compiled = numba.njit(cache=True, fastmath=False, error_model="numpy")(module.traced)
@@ -103,4 +113,85 @@ def native(fn):
     return compiled
 
 
-__all__ = ["NATIVE_ENV", "cache_root", "code_of", "native"]
+def native_module(module, functions: tuple[str, ...]):
+    """The pure-Python ``module``'s ``functions`` compiled together to machine code.
+
+    ``module`` (e.g. :mod:`track.alignment_tables`) holds plain functions of floats, tuples
+    and sequences that call each other; a copy of its source is loaded from the cache folder
+    (:func:`_cached_module`) and each of ``functions`` is compiled there with numba (no
+    fast-math, numpy's error model, cached on disk), so that they call each other's machine
+    code. Compiling happens at the first call of a function (seconds, once per machine; then
+    loaded from disk in milliseconds).
+
+    Returns
+    -------
+    module
+        The namespace with the compiled functions (attribute ``machine_code = True``), or
+        ``module`` itself when numba is missing, switched off (:data:`NATIVE_ENV`) or the copy
+        cannot be prepared; ``machine_code_fallback`` on the returned value then says why
+        (:func:`code_of`).
+    """
+    if os.environ.get(NATIVE_ENV, "1") == "0":
+        return _fallback_module(module, f"{NATIVE_ENV}=0")
+    try:
+        import numba
+    except ImportError:
+        return _fallback_module(module, "numba is not installed")
+    try:
+        text = inspect.getsource(module)
+        prefix = module.__name__.rpartition(".")[2]
+        copy = _cached_module(numba, text, prefix)
+        if not getattr(copy, "machine_code", False):
+            for name in functions:
+                setattr(copy, name, numba.njit(cache=True, fastmath=False,
+                                               error_model="numpy")(getattr(copy, name)))
+            copy.machine_code = True
+    except Exception as err:  # noqa: BLE001 - any failure keeps the Python module
+        return _fallback_module(module, f"numba could not prepare {module.__name__}: "
+                                        f"{type(err).__name__}")
+    return copy
+
+
+def _fallback_module(module, reason: str):
+    """A namespace with ``module``'s functions and ``machine_code_fallback = reason``."""
+    namespace = types.SimpleNamespace(**{k: v for k, v in vars(module).items()
+                                         if not k.startswith("__")})
+    namespace.machine_code_fallback = reason
+    return namespace
+
+_OPTIMISER_SALT: list = []
+
+
+def cached_optimise(source: str) -> str:
+    """:func:`contact.compiled.optimise_source` of a traced ``source``, remembered on disk.
+
+    Optimising the conical connector's trace takes about 0.8 s (of a model build of about
+    0.9 s on the development machine); its result is written once to
+    ``optimised_<hash of the trace>.py`` under the cache folder (:func:`cache_root`) and read
+    from there by later builds of the same parameter set. Without a writable cache folder
+    the source is optimised every time.
+    """
+    import contact.compiled
+    from contact.compiled import optimise_source
+
+    if not _OPTIMISER_SALT:  # the optimiser's own source: a changed optimiser misses the cache
+        _OPTIMISER_SALT.append(inspect.getsource(contact.compiled))
+    digest = hashlib.sha256((_OPTIMISER_SALT[0] + "\n" + source).encode()).hexdigest()[:24]
+    path = cache_root() / "native" / f"optimised_{digest}.py"
+    try:
+        return path.read_text(encoding="utf-8")
+    except OSError:
+        pass
+    optimised = optimise_source(source)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(optimised, encoding="utf-8")
+        os.replace(tmp, path)
+    except OSError:
+        pass
+    return optimised
+
+
+__all__ = ["NATIVE_ENV", "cache_root", "cached_optimise", "code_of", "native",
+           "native_module"]

@@ -71,13 +71,16 @@ class ConicalContactKind:
 
         return contact
 
-    def update(self, positions: list, velocities: list) -> None:
-        """PreStep: the compiled or symbolic functions' track for this step."""
+    def update(self, positions: list, velocities: list) -> list | None:
+        """PreStep: the compiled or symbolic functions' track for this step; returns the
+        wheelsets' lateral offsets [m] the compiled feed computes on the way, else None."""
         model = self.model
+        offsets = None
         for feeder in (model.__dict__.get("compiled_contacts"),
                        model.__dict__.get("symbolic_contacts")):
             if feeder is not None:
-                feeder.update(positions, velocities)
+                offsets = feeder.update(positions, velocities)
+        return offsets
 
     @property
     def fed(self) -> bool:

@@ -26,20 +26,23 @@ import math
 
 import numpy as np
 
+from contact import profile_feed
 from contact.compiled import compile_law
 from contact.contact_geometry import FLANGE_ANGLE_RAD
 from contact.ops import FLOAT
-from contact.profile_wheelset import (PATCH_DETAIL_KEYS, PATCHES, PROFILE_DETAIL_KEYS,
-                                      WHEEL_FEED_SIZE, ProfileContact,
+from contact.profile_wheelset import (PATCH_DETAIL_KEYS, PATCH_FEED, PATCHES,
+                                      PROFILE_DETAIL_KEYS, WHEEL_FEED_SIZE, ProfileContact,
                                       profile_forces_in_global_axes)
 from contact.wheelset import TrackFrame, frame_ahead
 from vehicle_models.compiled_contact import (_FEED_INPUTS, _JOINT_INPUTS, CompiledContacts,
                                              joint_connector)
 from vehicle_models.joint_frames import joint_load, joint_state
-from vehicle_models.native_code import native
+from vehicle_models.native_code import cached_optimise, native, native_module
 from vehicle_models.recording import SIDES, _frames_along, _rotations, outer_rail_value
 
 _PROFILE_INPUTS = tuple(f"profile{k}" for k in range(2 * WHEEL_FEED_SIZE))
+#: The functions of :mod:`contact.profile_feed` compiled together for the PreStep feed.
+FEED_KERNELS = ("roll_and_rate", "wheel_feed", "wheelset_feeds")
 
 
 def _unpack_frame(f):
@@ -82,7 +85,7 @@ def profile_connector_law(params, joint_rows: tuple, *, spin: bool = False,
 
     law.__name__ = "profile_contact_connector"
     names = _JOINT_INPUTS + _FEED_INPUTS + _PROFILE_INPUTS + (("spin_angle",) if spin else ())
-    fn = compile_law(law, names, returns_list=True)
+    fn = compile_law(law, names, returns_list=True, optimise=cached_optimise)
     fn = cache[key] = native(fn) if machine_code else fn
     return fn
 
@@ -139,13 +142,39 @@ class ProfileContactKind(CompiledContacts):
         self.functions.append(contact)
         return contact
 
-    def update(self, positions: list, velocities: list) -> None:
-        """PreStep: track frame and table at the predicted end-of-step position."""
-        super().update(positions, velocities)
+    def update(self, positions: list, velocities: list) -> list:
+        """PreStep: track frame and table at the predicted end-of-step position; returns the
+        wheelsets' lateral offsets [m] (:meth:`CompiledContacts.update`)."""
+        offsets = super().update(positions, velocities)
         h = self.step
-        for index, (p, v) in enumerate(zip(positions, velocities)):
-            predicted = [p[k] + h * v[k] for k in range(3)]
-            self._profile_feed(index, None, predicted)
+        shifts = []
+        for feed, p, v in zip(self.feeds, positions, velocities):
+            origin, lateral = feed[0:3], feed[6:9]
+            y = ((p[0] + h * v[0] - origin[0]) * lateral[0]
+                 + (p[1] + h * v[1] - origin[1]) * lateral[1]
+                 + (p[2] + h * v[2] - origin[2]) * lateral[2])
+            shifts.append([y - feed[21], y - feed[23]])
+        for fed, row in zip(self.profile_feeds, self._wheelset_feeds(shifts)):
+            fed[:] = row
+        return offsets
+
+    def _wheelset_feeds(self, shifts: list) -> list:
+        """Both wheels' table feeds for each wheelset's ``[left, right]`` shift [m] in one
+        call of :func:`contact.profile_feed.wheelset_feeds` (machine code by default)."""
+        kernels = self.__dict__.get("_kernels")
+        if kernels is None:
+            kernels = (native_module(profile_feed, FEED_KERNELS)
+                       if self.model.solver.machine_code else profile_feed)
+            self._kernels = kernels
+        size = len(PATCH_FEED)
+        if getattr(kernels, "machine_code", False):
+            out = np.empty((len(shifts), 2 * WHEEL_FEED_SIZE))
+            kernels.wheelset_feeds(self.profile.feed_tables(arrays=True),
+                                   np.array(shifts, dtype=float), out, PATCHES, size)
+            return out.tolist()
+        out = [[0.0] * (2 * WHEEL_FEED_SIZE) for _ in shifts]
+        kernels.wheelset_feeds(self.profile.feed_tables(), shifts, out, PATCHES, size)
+        return out
 
     def details_at(self, position, velocity, axle, omega, frame: TrackFrame):
         """Forces and per-wheel details (floats) at a state, the table taken at its shift (the
