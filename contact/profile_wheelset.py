@@ -60,6 +60,7 @@ import math
 
 import numpy as np
 
+from contact import profile_feed
 from contact.creep import creep_coefficients
 from contact.geometry import flange_force
 from contact.ops import FLOAT
@@ -83,9 +84,6 @@ WHEEL_FEED_SIZE = 2 + PATCHES * len(PATCH_FEED)
 #: Rail height fed for an absent patch [m]: far below, it never touches.
 _ABSENT_HEIGHT = -1.0
 
-#: Two table points of neighbouring shifts are the same contact when their wheel positions
-#: differ by less than this [m].
-_SAME_POINT = 1.0e-3
 
 #: Per-patch details of :func:`profile_forces_in_basis`.
 PATCH_DETAIL_KEYS = ("normal_force", "contact_angle", "longitudinal_creepage",
@@ -171,118 +169,42 @@ class ProfileContact:
         """Height of the wheelset centre above the rail tops in the rigid state [m]."""
         return self.table.evaluate("vertical_m", shift)
 
+    def feed_tables(self, *, arrays: bool = False) -> tuple:
+        """The tables of :mod:`contact.profile_feed` (laid out by its index constants): lists
+        and tuples, or with ``arrays`` numpy copies (points padded to ``PATCHES`` per shift,
+        counts as ``int64``) for compiled code."""
+        cache = self.__dict__.setdefault("_feed_tables", {})
+        if arrays in cache:
+            return cache[arrays]
+        left, right = self.points["left"], self.points["right"]
+        tables = [left, [len(row) for row in left], right, [len(row) for row in right],
+                  list(self.table.coefficients["roll_rad"]), self.table.shifts[0],
+                  self.table.step, self.n, self.params.rolling_radius, list(self._absent)]
+        if arrays:
+            for index in (profile_feed.LEFT_POINTS, profile_feed.RIGHT_POINTS):
+                padded = np.zeros((self.n, PATCHES, len(profile_feed.POINT_FIELDS)))
+                for k, row in enumerate(tables[index]):
+                    if row:
+                        padded[k, :len(row)] = row
+                tables[index] = padded
+            for index in (profile_feed.LEFT_COUNTS, profile_feed.RIGHT_COUNTS):
+                tables[index] = np.asarray(tables[index], dtype=np.int64)
+            for index in (profile_feed.ROLL_COEFFICIENTS, profile_feed.ABSENT):
+                tables[index] = np.asarray(tables[index], dtype=float)
+        cache[arrays] = tuple(tables)
+        return cache[arrays]
+
     def wheel_feed(self, side_name: str, shift: float, out: list, start: int) -> None:
         """Write the :data:`WHEEL_FEED_SIZE` values of wheel ``side_name`` at the lateral shift
-        ``shift`` [m] of the wheelset relative to that wheel's rail into ``out[start:]``.
+        ``shift`` [m] of the wheelset relative to that wheel's rail into ``out[start:]``
+        (:func:`contact.profile_feed.wheel_feed`).
 
         Values are interpolated linearly between the two table shifts around ``shift``, a point
         matched in both by its wheel position (else the nearer shift's value, with the slope
         towards the other neighbour when that matches, or zero).
         """
-        rows = self.points[side_name]
-        x = (shift - self.y0) / self.h
-        k = int(math.floor(x))
-        k = 0 if k < 0 else (self.n - 2 if k > self.n - 2 else k)
-        t = x - k
-        near, far = (rows[k], rows[k + 1]) if t < 0.5 else (rows[k + 1], rows[k])
-        t_near = t if t < 0.5 else t - 1.0  # (shift - near shift) / h
-        direction = 1.0 if t < 0.5 else -1.0  # from near towards far, in steps of h
-        roll, d_roll = self.table.evaluate("roll_rad", shift, derivative=True)
-        out[start] = shift
-        out[start + 1] = math.sin(roll)
-        pos = start + 2
-        # slopes against the shift along the rolled axle q = y + r0 sin(phi0(y))
-        inv_h = 1.0 / (self.h * (1.0 + self.params.rolling_radius * math.cos(roll) * d_roll))
-        for j in range(PATCHES):
-            if j >= len(near):
-                out[pos:pos + len(PATCH_FEED)] = self._absent
-                pos += len(PATCH_FEED)
-                continue
-            p = near[j]
-            match = None
-            for q in far:
-                if abs(q[1] - p[1]) < _SAME_POINT:
-                    match = q
-                    break
-            if match is None:
-                slopes = (0.0, 0.0, 0.0)
-            else:
-                slopes = tuple((match[i] - p[i]) * direction * inv_h for i in (2, 3, 4))
-            dy = t_near / inv_h  # (q - q_near) to first order
-            out[pos:pos + len(PATCH_FEED)] = (
-                p[2] + slopes[0] * dy, slopes[0], p[3] + slopes[1] * dy, slopes[1],
-                p[4] + slopes[2] * dy, slopes[2], math.cos(p[5]), math.sin(p[5]),
-                math.tan(p[5]), *p[6:14])
-            pos += len(PATCH_FEED)
-
-    def _feed_tables(self, side_name: str) -> tuple:
-        """Per table interval ``k`` and direction (0: from shift ``k`` towards ``k + 1``, 1:
-        back), per patch: whether it is present, the near point's height, axle position and
-        radius, their differences to the matched far point times the direction (zero
-        without a match), and the fed values that do not depend on the shift (cached)."""
-        cache = self.__dict__.setdefault("_feed_table_cache", {})
-        if side_name in cache:
-            return cache[side_name]
-        rows = self.points[side_name]
-        m = max(self.n - 1, 1)
-        present = np.zeros((m, 2, PATCHES), dtype=bool)
-        base = np.zeros((m, 2, PATCHES, 3))
-        diff = np.zeros((m, 2, PATCHES, 3))
-        tail = np.zeros((m, 2, PATCHES, len(PATCH_FEED) - 6))
-        for k in range(min(self.n - 1, m)):
-            for d, (near, far, direction) in enumerate(((rows[k], rows[k + 1], 1.0),
-                                                        (rows[k + 1], rows[k], -1.0))):
-                for j in range(PATCHES):
-                    if j >= len(near):
-                        continue
-                    p = near[j]
-                    match = next((q for q in far if abs(q[1] - p[1]) < _SAME_POINT), None)
-                    present[k, d, j] = True
-                    base[k, d, j] = (p[2], p[3], p[4])
-                    if match is not None:
-                        diff[k, d, j] = [(match[i] - p[i]) * direction for i in (2, 3, 4)]
-                    tail[k, d, j] = (math.cos(p[5]), math.sin(p[5]), math.tan(p[5]), *p[6:14])
-        cache[side_name] = present, base, diff, tail
-        return cache[side_name]
-
-    def wheel_feeds(self, side_name: str, shifts) -> np.ndarray:
-        """:meth:`wheel_feed` at many shifts [m]: shape (n, :data:`WHEEL_FEED_SIZE`)."""
-        shifts = np.asarray(shifts, dtype=float)
-        present, base, diff, tail = self._feed_tables(side_name)
-        x = (shifts - self.y0) / self.h
-        k = np.clip(np.floor(x), 0, self.n - 2).astype(int)
-        t = x - k
-        back = t >= 0.5
-        t_near = np.where(back, t - 1.0, t)
-        # the table's roll and its slope (ContactTable.evaluate of roll_rad, derivative=True)
-        table = self.table
-        coef = np.asarray(table.coefficients["roll_rad"], dtype=float).reshape(-1, 4)
-        kr = np.clip(np.trunc((shifts - table.shifts[0]) / table.step), 0,
-                     len(coef) - 1).astype(int)
-        tr = shifts - (table.shifts[0] + kr * table.step)
-        c0, c1, c2, c3 = coef[kr].T
-        roll = c0 + tr * (c1 + tr * (c2 + tr * c3))
-        d_roll = c1 + tr * (2.0 * c2 + 3.0 * tr * c3)
-        inv_h = 1.0 / (self.h * (1.0 + self.params.rolling_radius * np.cos(roll) * d_roll))
-        dy = t_near / inv_h
-        d = back.astype(int)
-        out = np.empty((len(shifts), WHEEL_FEED_SIZE))
-        out[:, 0] = shifts
-        out[:, 1] = np.sin(roll)
-        size = len(PATCH_FEED)
-        absent = np.asarray(self._absent)
-        for j in range(PATCHES):
-            slopes = diff[k, d, j] * inv_h[:, None]
-            values = np.column_stack((base[k, d, j] + slopes * dy[:, None], slopes))
-            values = np.column_stack((values[:, [0, 3, 1, 4, 2, 5]], tail[k, d, j]))
-            out[:, 2 + j * size:2 + (j + 1) * size] = np.where(present[k, d, j][:, None],
-                                                               values, absent)
-        return out
-
-    def feeds(self, y_left, y_right) -> np.ndarray:
-        """:meth:`feed` at many pairs of shifts [m]: shape (n, 2 :data:`WHEEL_FEED_SIZE`)."""
-        return np.column_stack((self.wheel_feeds("left", y_left),
-                                self.wheel_feeds("right", y_right)))
+        profile_feed.wheel_feed(self.feed_tables(), 0 if side_name == "left" else 1, shift,
+                                out, start, PATCHES, len(PATCH_FEED))
 
     def feed(self, y_left: float, y_right: float) -> list:
         """Both wheels' feed (left then right) at their shifts relative to their rails [m]."""

@@ -785,9 +785,11 @@ def frame_ahead(frame: TrackFrame, rates: TrackFrame, distance) -> TrackFrame:
         frame.right_vertical_slope + distance * rates.right_vertical_slope)
 
 
-def _global_forces(params: WheelsetContactParameters, spin: bool, details: bool):
+def _global_forces(params: WheelsetContactParameters, spin: bool, details: bool,
+                   optimise=True):
     """:func:`wheelset_rail_forces` for ``params`` as a flat float function of the flattened
-    inputs (:mod:`contact.compiled`: traced once, cached on the parameter set)."""
+    inputs (:mod:`contact.compiled`: traced once, cached on the parameter set; ``optimise``
+    as :func:`contact.compiled.compile_law`'s, the same floats whichever)."""
     cache = params.__dict__.setdefault("_traced_laws", {})
     fn = cache.get((spin, details))
     if fn is not None:
@@ -806,11 +808,13 @@ def _global_forces(params: WheelsetContactParameters, spin: bool, details: bool)
 
     law.__name__ = "wheelset_rail_forces"
     fn = cache[(spin, details)] = compile_law(law, _INPUT_NAMES + (("spin_angle",) if spin
-                                                                   else ()))
+                                                                   else ()),
+                                              optimise=optimise)
     return fn
 
 
-def details_function(params: WheelsetContactParameters, *, spin: bool = False):
+def details_function(params: WheelsetContactParameters, *, spin: bool = False,
+                     optimise=True):
     """The flat float function behind ``wheelset_rail_forces(..., details=True)`` (traced once
     per parameter set, :mod:`contact.compiled`), for callers that evaluate many states.
 
@@ -820,6 +824,8 @@ def details_function(params: WheelsetContactParameters, *, spin: bool = False):
         Frozen into the function.
     spin : bool
         Whether the function takes a last argument ``spin_angle`` [rad] (the imbalance force).
+    optimise : bool or callable
+        As :func:`contact.compiled.compile_law`'s (the same floats whichever).
 
     Returns
     -------
@@ -835,7 +841,7 @@ def details_function(params: WheelsetContactParameters, *, spin: bool = False):
     ----------
     Seed 000 eq. (9)-(11), as :func:`wheelset_rail_forces`.
     """
-    return _global_forces(params, spin, True)
+    return _global_forces(params, spin, True, optimise)
 
 
 def wheelset_rail_forces(position: Vec, velocity: Vec, axle: Vec, angular_velocity: Vec,

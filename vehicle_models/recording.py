@@ -58,6 +58,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from track import alignment_tables as tables
 from track.irregularities import SLOPE_STEP
 from vehicle_models.layout import GRAVITY
 
@@ -79,24 +80,25 @@ def dot3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 class _AlignmentRows:
-    """:class:`track.Alignment`'s scalar ``_state``, ``frame`` and ``frame_rates`` over
-    arrays of stations, operation for operation (the same IEEE results, so that the columns
-    equal those of the scalar calls bit for bit); it reads the alignment's segment and node
-    arrays."""
+    """:mod:`track.alignment_tables`' ``state``, ``frame_values``, ``rate_values`` and
+    ``project`` over arrays of stations, operation for operation on the alignment's tables
+    (:meth:`track.Alignment.tables`): the same IEEE results as the scalar calls, so that the
+    columns equal those of a point-by-point evaluation bit for bit."""
 
     def __init__(self, alignment) -> None:
-        a = alignment
-        self.alignment = a
-        self.s0, self.s1 = np.asarray(a._s0), np.asarray(a._s1)
-        self.k0, self.dk = np.asarray(a._k0), np.asarray(a._dk)
-        self.c0, self.dc = np.asarray(a._c0), np.asarray(a._dc)
-        self.h0 = np.asarray(a._h0)
-        self.off, self.cells = np.asarray(a._node_off), np.asarray(a._cells)
-        self.step, self.inv_step = np.asarray(a._step), np.asarray(a._inv_step)
-        self.nx, self.ny = np.asarray(a._nx), np.asarray(a._ny)
-        self.nc, self.ns = np.asarray(a._nc), np.asarray(a._ns)
-        self.last, self.end = a._last, a._end_s
-        self.inv_2s = a._inv_2s
+        t = alignment.tables(arrays=True)
+        self.s0, self.s1 = t[tables.S0], t[tables.S1]
+        self.k0, self.dk = t[tables.K0], t[tables.DK]
+        self.c0, self.dc = t[tables.C0], t[tables.DC]
+        self.h0 = t[tables.H0]
+        self.off, self.cells = t[tables.NODE_OFF], t[tables.CELLS]
+        self.step, self.inv_step = t[tables.STEP], t[tables.INV_STEP]
+        self.nx, self.ny = t[tables.NX], t[tables.NY]
+        self.nc, self.ns = t[tables.NC], t[tables.NS]
+        self.last, self.end = t[tables.LAST], t[tables.END_S]
+        self.end_x, self.end_y = t[tables.END_X], t[tables.END_Y]
+        self.end_cos, self.end_sin = t[tables.END_COS], t[tables.END_SIN]
+        self.inv_2s = t[tables.INV_2S]
 
     @classmethod
     def of(cls, alignment) -> "_AlignmentRows":
@@ -106,14 +108,14 @@ class _AlignmentRows:
         return rows
 
     def segment(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Inside mask, segment index and local coordinate ``u`` (``Alignment._seg``)."""
+        """Inside mask, segment index and local coordinate ``u`` (``alignment_tables.
+        segment``)."""
         inside = (s >= 0.0) & (s <= self.end)
         i = np.minimum(np.searchsorted(self.s1, s, side="right"), self.last)
         return inside, i, s - self.s0[i]
 
     def state(self, s: np.ndarray) -> tuple:
-        """``(x, y, cos H, sin H, curvature, cant)`` (``Alignment._state``)."""
-        a = self.alignment
+        """``(x, y, cos H, sin H, curvature, cant)`` (``alignment_tables.state``)."""
         inside, i, u = self.segment(s)
         dk, k0 = self.dk[i], self.k0[i]
         hd = self.h0[i] + u * (k0 + 0.5 * dk * u)
@@ -137,15 +139,15 @@ class _AlignmentRows:
         before, d = s < 0.0, s - self.end
         after = s > self.end
         zero, one = np.zeros_like(s), np.ones_like(s)
-        x = np.where(before, s, np.where(after, a._end_x + d * a._end_cos, x))
-        y = np.where(before, 0.0, np.where(after, a._end_y + d * a._end_sin, y))
-        c = np.where(before, one, np.where(after, a._end_cos, c))
-        sn = np.where(before, zero, np.where(after, a._end_sin, sn))
+        x = np.where(before, s, np.where(after, self.end_x + d * self.end_cos, x))
+        y = np.where(before, 0.0, np.where(after, self.end_y + d * self.end_sin, y))
+        c = np.where(before, one, np.where(after, self.end_cos, c))
+        sn = np.where(before, zero, np.where(after, self.end_sin, sn))
         return (x, y, c, sn, np.where(inside, kappa, 0.0), np.where(inside, cant, 0.0))
 
     def project(self, x: np.ndarray, y: np.ndarray, guess: np.ndarray) -> np.ndarray | None:
-        """``Alignment.project`` of every point from its own guess (None if one has not
-        converged in 50 steps)."""
+        """``alignment_tables.project`` of every point from its own guess (None if one has
+        not converged in 50 steps)."""
         s = np.array(guess, dtype=float)
         active = np.arange(len(s))
         for _ in range(50):
@@ -162,7 +164,8 @@ class _AlignmentRows:
         return None
 
     def rates(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """``d_lateral`` and ``d_normal`` (``Alignment.frame_rates``), shape (n, 3) each."""
+        """``d_lateral`` and ``d_normal`` (``alignment_tables.rate_values``), shape (n, 3)
+        each."""
         inside, i, u = self.segment(s)
         dk, k0 = self.dk[i], self.k0[i]
         kappa = k0 + dk * u

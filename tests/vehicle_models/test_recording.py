@@ -144,9 +144,9 @@ def test_python_rows_equal_the_machine_code(conical_run):
 
 
 def test_profile_columns_equal_the_per_sample_float_law():
-    """Real profiles (S1002 on UIC60, the R 600 m curve): the traced law over all samples
-    with the vectorised table feed against the float law and ``ProfileContact.feed`` per
-    sample."""
+    """Real profiles (S1002 on UIC60, the R 600 m curve): the traced law over all samples,
+    the table fed for all samples in one call, against the float law with
+    ``ProfileContact.feed`` per sample (``details_at``)."""
     veh, trk = resolve_case("manchester_vehicle1", "curve_R600_h150_1435")
     table = table_for(veh, trk, contact_tolerance_m=MODEL_TOLERANCE_M,
                       zone_angle=MODEL_ZONE_ANGLE_RAD)
@@ -163,10 +163,7 @@ def test_profile_columns_equal_the_per_sample_float_law():
         vel = model.sensor_data(name, "velocity")[:, 1:]
         omega = model.sensor_data(name, "angular_velocity")[:, 1:]
         reference: dict[str, list] = {}
-        shifts = []
         for k, fr in enumerate(frames):
-            y = sum((pos[k][i] - fr.origin[i]) * fr.lateral[i] for i in range(3))
-            shifts.append((y - fr.left_lateral_irregularity, y - fr.right_lateral_irregularity))
             _, (lateral, wheels) = kind.details_at(tuple(pos[k]), tuple(vel[k]),
                                                    tuple(float(c) for c in rot[k][:, 1]),
                                                    tuple(omega[k]), fr)
@@ -181,10 +178,6 @@ def test_profile_columns_equal_the_per_sample_float_law():
                     load for load, gamma in patches if load > 0.0 and gamma > FLANGE_ANGLE_RAD))
                 reference.setdefault(f"{side}.contact_angle", []).append(max(
                     [0.0] + [gamma for load, gamma in patches if load > 0.0]))
-        shifts = np.array(shifts)
-        feeds = kind.profile.feeds(shifts[:, 0], shifts[:, 1])
-        for k in range(0, len(shifts), 37):
-            assert np.array_equal(feeds[k], kind.profile.feed(*shifts[k]))
         for key, values in reference.items():
             _close(out[f"{name}.{key}"], np.array(values), f"{name}.{key}")
     assert np.abs(out["ws1.left.Q"]).max() > 1.0e4

@@ -13,7 +13,7 @@ import numpy as np
 
 from contact.wheelset import DETAIL_KEYS, _frame_inputs, details_function, wheelset_rail_forces
 from vehicle_models.compiled_contact import compiled_contacts
-from vehicle_models.native_code import native_rows
+from vehicle_models.native_code import cached_optimise, native_rows
 from vehicle_models.recording import (SIDES, _frames_along, _rotations, dot3,
                                       outer_rail_values)
 
@@ -73,13 +73,16 @@ class ConicalContactKind:
 
         return contact
 
-    def update(self, positions: list, velocities: list) -> None:
-        """PreStep: the compiled or symbolic functions' track for this step."""
+    def update(self, positions: list, velocities: list) -> list | None:
+        """PreStep: the compiled or symbolic functions' track for this step; returns the
+        wheelsets' lateral offsets [m] the compiled feed computes on the way, else None."""
         model = self.model
+        offsets = None
         for feeder in (model.__dict__.get("compiled_contacts"),
                        model.__dict__.get("symbolic_contacts")):
             if feeder is not None:
-                feeder.update(positions, velocities)
+                offsets = feeder.update(positions, velocities)
+        return offsets
 
     @property
     def fed(self) -> bool:
@@ -99,7 +102,8 @@ def details_rows(params, *, spin: bool, machine_code: bool = True):
     cache = params.__dict__.setdefault("_traced_laws", {})
     key = ("details_rows", spin, machine_code)
     if key not in cache:
-        cache[key] = native_rows(details_function(params, spin=spin), machine_code=machine_code)
+        law = details_function(params, spin=spin, optimise=cached_optimise)
+        cache[key] = native_rows(law, machine_code=machine_code)
     return cache[key]
 
 
