@@ -198,8 +198,8 @@ def _output_count(source: str) -> int:
     """Number of values a traced function's source returns (its final ``return``)."""
     import ast
 
-    returned = ast.parse(source).body[0].body[-1].value
-    return len(returned.elts)
+    tail = source.rstrip().rpartition("return ")[2]  # the last statement: parse it alone
+    return len(ast.parse(tail, mode="eval").body.elts)
 
 
 def _python_rows(fn, outputs: int, reason: str):

@@ -160,6 +160,12 @@ class ProfileContactKind(CompiledContacts):
     def _wheelset_feeds(self, shifts: list) -> list:
         """Both wheels' table feeds for each wheelset's ``[left, right]`` shift [m] in one
         call of :func:`contact.profile_feed.wheelset_feeds` (machine code by default)."""
+        out = self._feed_rows(shifts)
+        return out.tolist() if isinstance(out, np.ndarray) else out
+
+    def _feed_rows(self, shifts):
+        """:meth:`_wheelset_feeds` as an array (n, ``2 WHEEL_FEED_SIZE``) with the machine
+        code, else as lists."""
         kernels = self.__dict__.get("_kernels")
         if kernels is None:
             kernels = (native_module(profile_feed, FEED_KERNELS)
@@ -169,10 +175,11 @@ class ProfileContactKind(CompiledContacts):
         if getattr(kernels, "machine_code", False):
             out = np.empty((len(shifts), 2 * WHEEL_FEED_SIZE))
             kernels.wheelset_feeds(self.profile.feed_tables(arrays=True),
-                                   np.array(shifts, dtype=float), out, PATCHES, size)
-            return out.tolist()
+                                   np.asarray(shifts, dtype=float), out, PATCHES, size)
+            return out
         out = [[0.0] * (2 * WHEEL_FEED_SIZE) for _ in shifts]
-        kernels.wheelset_feeds(self.profile.feed_tables(), shifts, out, PATCHES, size)
+        rows = shifts.tolist() if isinstance(shifts, np.ndarray) else [list(r) for r in shifts]
+        kernels.wheelset_feeds(self.profile.feed_tables(), rows, out, PATCHES, size)
         return out
 
     def details_at(self, position, velocity, axle, omega, frame: TrackFrame):
@@ -198,8 +205,7 @@ class ProfileContactKind(CompiledContacts):
         n = len(pos)
         shifts = np.column_stack((lateral_shift - frames.irregularities[:, 0],
                                   lateral_shift - frames.irregularities[:, 2]))
-        feed = np.array(self._wheelset_feeds(shifts.tolist()), dtype=float).reshape(
-            n, 2 * WHEEL_FEED_SIZE)
+        feed = np.asarray(self._feed_rows(shifts), dtype=float).reshape(n, 2 * WHEEL_FEED_SIZE)
         rows = profile_details_law(model.contact, machine_code=model.solver.machine_code)
         values = rows(np.column_stack((pos, vel, axle, omega, frames.inputs(), feed))) if n \
             else np.empty((0, 7 + 2 * _WHEEL_VALUES))
