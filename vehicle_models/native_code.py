@@ -193,7 +193,6 @@ def cached_optimise(source: str) -> str:
     return optimised
 
 
-
 def _output_count(source: str) -> int:
     """Number of values a traced function's source returns (its final ``return``)."""
     import ast
@@ -269,7 +268,6 @@ def native_rows(fn, *, machine_code: bool = True):
     rows.function = fn
     rows.machine_code = True
     return rows
-
 
 
 __all__ = ["NATIVE_ENV", "cache_root", "cached_optimise", "code_of", "native",

@@ -3,6 +3,13 @@
 Wheel-rail forces are evaluated again from the recorded wheelset states with the same contact
 function the connectors used, so the table holds exactly the forces the integrator saw.
 
+Every column is computed for all samples at once: the stations and track frames along each
+body's path by :func:`project_along` and :class:`FramesAlong` (numpy, repeating the scalar
+arithmetic of :mod:`track.alignment_tables`, so the same floats as a point-by-point
+evaluation), the contact law with details traced into one float function and evaluated over
+the rows of an array of sample states (:func:`vehicle_models.native_code.native_rows`: one
+loop in machine code, or in Python without numba; the contact kinds' ``wheelset_columns``).
+
 Column names and units (i counts wheelsets and bogies from the front, side is left/right):
 
 ========================  ======  ===========================================================

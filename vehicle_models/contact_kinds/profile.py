@@ -211,7 +211,7 @@ class ProfileContactKind(CompiledContacts):
             else np.empty((0, 7 + 2 * _WHEEL_VALUES))
         cols = {"y": values[:, 6],
                 "yaw": np.arctan2(-dot3(axle, frames.tangent), dot3(axle, frames.lateral)),
-                "outer_rail_deflection": None}
+                "outer_rail_deflection": None}  # its place in the table; computed below
         stride = len(PATCH_DETAIL_KEYS)
         for i, side in enumerate(SIDES):
             wheel = values[:, 7 + i * _WHEEL_VALUES:7 + (i + 1) * _WHEEL_VALUES]
