@@ -202,8 +202,17 @@ class _Sampled:
         return self.values[i] * (1.0 - f) + self.values[i + 1] * f
 
     def sample(self, s: np.ndarray) -> np.ndarray:
-        x = self.start + self.step * np.arange(len(self.values))
-        return np.interp(s, x, np.asarray(self.values), left=0.0, right=0.0)
+        """:meth:`at` at many stations, with the same operations (the same floats)."""
+        values = self.__dict__.get("_array")
+        if values is None:
+            values = self._array = np.asarray(self.values)
+        u = (np.asarray(s, dtype=float) - self.start) / self.step
+        i = np.floor(np.maximum(u, 0.0)).astype(int)
+        valid = (u >= 0.0) & (i < len(values) - 1)
+        i = np.where(valid, i, 0)
+        following = np.minimum(i + 1, len(values) - 1)
+        f = u - i
+        return np.where(valid, values[i] * (1.0 - f) + values[following] * f, 0.0)
 _SIDES = {"left": (True, False), "right": (False, True), "both": (True, True)}
 _ZEROS = (0.0, 0.0, 0.0, 0.0)
 

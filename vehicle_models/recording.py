@@ -201,13 +201,16 @@ class FramesAlong:
     irregularities, slopes : numpy.ndarray, shape (n, 4)
         Rail irregularities [m] and their slopes along the track [-], in the order of
         :meth:`track.RailIrregularities.at` (left lateral, left vertical, right lateral,
-        right vertical; :meth:`track.RailIrregularities.sample`, equal to ``at`` to rounding).
+        right vertical; zeros with ``irregularities=False``).
+    curvature : numpy.ndarray, shape (n,)
+        Curvature of the centreline [1/m].
     """
 
-    def __init__(self, locator, stations: np.ndarray) -> None:
+    def __init__(self, locator, stations: np.ndarray, *, irregularities: bool = True) -> None:
         rows = _AlignmentRows.of(locator.alignment)
-        irregularities = locator.irregularities
-        x, y, c, sn, _, cant = rows.state(stations)
+        x, y, c, sn, curvature, cant = rows.state(stations)
+        #: curvature of the centreline at the stations [1/m]
+        self.curvature = curvature
         sp = -cant * rows.inv_2s  # sin(phi), phi the track roll (Alignment.frame)
         cp = np.sqrt(1.0 - sp * sp)
         zero = np.zeros(len(stations))
@@ -216,13 +219,8 @@ class FramesAlong:
         self.lateral = np.column_stack((-cp * sn, cp * c, sp))
         self.normal = np.column_stack((sp * sn, -sp * c, cp))
         self.d_lateral, self.d_normal = rows.rates(stations)
-        self.irregularities = _irregularity_columns(irregularities, stations)
-        if len(irregularities):  # RailIrregularities.slopes: central differences
-            ahead = _irregularity_columns(irregularities, stations + SLOPE_STEP)
-            behind = _irregularity_columns(irregularities, stations - SLOPE_STEP)
-            self.slopes = (ahead - behind) * (0.5 / SLOPE_STEP)
-        else:
-            self.slopes = np.zeros((len(stations), 4))
+        self.irregularities, self.slopes = irregularities_along(
+            locator.irregularities if irregularities else (), stations)
 
     def inputs(self) -> np.ndarray:
         """The fields as the columns of ``contact.wheelset.details_function``'s frame
@@ -235,11 +233,19 @@ class FramesAlong:
 _IRREGULARITY_KEYS = ("lateral_left", "vertical_left", "lateral_right", "vertical_right")
 
 
-def _irregularity_columns(irregularities, stations: np.ndarray) -> np.ndarray:
+def irregularities_along(irregularities, stations: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """:meth:`track.RailIrregularities.at` and ``slopes`` at many stations [m], shape (n, 4)
+    each (``sample``: the same floats; zeros without irregularities)."""
+    n = len(stations)
     if not len(irregularities):
-        return np.zeros((len(stations), 4))
-    values = irregularities.sample(stations)
-    return np.column_stack([values[key] for key in _IRREGULARITY_KEYS])
+        return np.zeros((n, 4)), np.zeros((n, 4))
+
+    def at(s):
+        values = irregularities.sample(s)
+        return np.column_stack([values[key] for key in _IRREGULARITY_KEYS])
+
+    ahead, behind = at(stations + SLOPE_STEP), at(stations - SLOPE_STEP)
+    return at(stations), (ahead - behind) * (0.5 / SLOPE_STEP)  # central differences
 
 
 def project_along(alignment, x: np.ndarray, y: np.ndarray, first_guess: float) -> np.ndarray:
@@ -287,12 +293,14 @@ def project_along(alignment, x: np.ndarray, y: np.ndarray, first_guess: float) -
 _ROUNDS = 64
 
 
-def _frames_along(model, name: str) -> tuple[np.ndarray, FramesAlong, np.ndarray]:
-    """Stations, track frames and lateral displacements of a body over the samples."""
+def _frames_along(model, name: str, *, irregularities: bool = True
+                  ) -> tuple[np.ndarray, FramesAlong, np.ndarray]:
+    """Stations, track frames (with the rail irregularities, or zeros in their place) and
+    lateral displacements of a body over the samples."""
     pos = model.sensor_data(name, "position")[:, 1:]
     guess = model.alignment.project(pos[0, 0], pos[0, 1], 0.0) if len(pos) else 0.0
     stations = project_along(model.locator.alignment, pos[:, 0], pos[:, 1], guess)
-    frames = FramesAlong(model.locator, stations)
+    frames = FramesAlong(model.locator, stations, irregularities=irregularities)
     return stations, frames, dot3(pos - frames.origin, frames.lateral)
 
 
@@ -321,7 +329,7 @@ def timeseries(model) -> dict[str, np.ndarray]:
     lead = "ws1" if single else "car_body"
     t = model.sensor_data(lead, "position")[:, 0]
     out: dict[str, np.ndarray] = {"t": t}
-    stations, frames, lateral = _frames_along(model, lead)
+    stations, frames, lateral = _frames_along(model, lead, irregularities=False)
     vel = model.sensor_data(lead, "velocity")[:, 1:]
     out["s"] = stations
     out["speed"] = dot3(vel, frames.tangent)
@@ -342,7 +350,7 @@ def timeseries(model) -> dict[str, np.ndarray]:
             history = np.asarray(model.state.tilt_history)
             out["body.tilt"] = np.interp(t, history[:, 0], history[:, 1])
         for name in model.frame_names:
-            _, fr_frames, fr_lat = _frames_along(model, name)
+            _, fr_frames, fr_lat = _frames_along(model, name, irregularities=False)
             fr_yaw, _ = _relative_angles(model, name, fr_frames)
             out[f"{name}.y"] = fr_lat
             out[f"{name}.yaw"] = fr_yaw

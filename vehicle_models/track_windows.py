@@ -397,17 +397,23 @@ class TrackWindows:
             self.masses[index] = mass
 
     # ------------------------------------------------------------------ post-processing
-    def rail_relative_states(self, index: int) -> tuple[list, np.ndarray]:
-        """Recorded wheelset states relative to its window, as the contact connector saw them.
+    def rail_relative_states(self, index: int) -> tuple[np.ndarray, np.ndarray]:
+        """Recorded wheelset states relative to its window, as the contact connector saw them,
+        for all samples at once (the connector's arithmetic, the same floats).
 
         Returns
         -------
-        list of tuple
-            Per sample ``(position, velocity, axle, angular_velocity, frame)`` in the window's
-            axes (travel speed and yaw rate added back as in the connector).
+        states : numpy.ndarray, shape (n, 38)
+            Per sample the arguments of ``contact.wheelset.details_function`` without the
+            spin angle: position, velocity, axle and angular velocity in the window's axes
+            (travel speed and yaw rate added back as in the connector), then the fields of the
+            window's local track frame (:func:`local_frame`: origin, tangent, lateral, normal,
+            their zero rates, the irregularities and their slopes at the wheelset's station).
         deflection : numpy.ndarray, shape (n, 3)
             Window lateral and vertical displacement [m] and roll [rad] from the design track.
         """
+        from vehicle_models.recording import FramesAlong, dot3, irregularities_along
+
         model = self.model
         name, window = model.wheelset_names[index], self.names[index]
         t = model.sensor_data(name, "position")[:, 0]
@@ -415,29 +421,33 @@ class TrackWindows:
         for body in (name, window):
             for kind in ("position", "velocity", "rotation", "angular_velocity"):
                 data[body, kind] = model.sensor_data(body, kind)[:, 1:]
-        states = []
-        deflection = np.empty((len(t), 3))
-        for k in range(len(t)):
-            rw = data[window, "rotation"][k].reshape(3, 3)
-            rs = data[name, "rotation"][k].reshape(3, 3)
-            lever = self.marker_height * rw[:, 2]  # window origin -> its contact marker
-            p = rw.T @ (data[name, "position"][k] - data[window, "position"][k] - lever)
-            ww = data[window, "angular_velocity"][k]
-            vw = data[window, "velocity"][k] + np.cross(ww, lever)  # of the marker point
-            v = rw.T @ (data[name, "velocity"][k] - vw)
-            w = rw.T @ (data[name, "angular_velocity"][k] - ww)
-            _, o, tan, lat, nrm, _, yaw_rate = self._design(index, float(t[k]))
-            v[0] += model.speed
-            w[2] += yaw_rate
-            axle = rw.T @ rs[:, 1]
-            station = self.station(index, t[k]) + p[0]
-            frame = local_frame(model.irregularities.at(station), self.marker_height,
-                                model.irregularities.slopes(station))
-            states.append((tuple(float(c) for c in p), tuple(float(c) for c in v),
-                           tuple(float(c) for c in axle), tuple(float(c) for c in w), frame))
-            d = data[window, "position"][k] - np.asarray(o)
-            deflection[k] = (d @ np.asarray(lat), d @ np.asarray(nrm),
-                             float(rw[:, 1] @ np.asarray(nrm)))
+        rw = data[window, "rotation"].reshape(-1, 3, 3)
+        rs = data[name, "rotation"].reshape(-1, 3, 3)
+
+        def to_window(vector):  # rw^T vector, row by row
+            return (rw[:, 0, :] * vector[:, 0:1] + rw[:, 1, :] * vector[:, 1:2]
+                    + rw[:, 2, :] * vector[:, 2:3])
+
+        lever = self.marker_height * rw[:, :, 2]  # window origin -> its contact marker
+        p = to_window(data[name, "position"] - data[window, "position"] - lever)
+        ww = data[window, "angular_velocity"]
+        vw = data[window, "velocity"] + np.cross(ww, lever)  # of the marker point
+        v = to_window(data[name, "velocity"] - vw)
+        w = to_window(data[name, "angular_velocity"] - ww)
+        nominal = model.initial_station + model.layout.wheelset_x[index] + model.speed * t
+        design = FramesAlong(model.locator, nominal, irregularities=False)
+        v[:, 0] = v[:, 0] + model.speed
+        w[:, 2] = w[:, 2] + model.speed * design.curvature  # the design yaw rate (_design)
+        axle = to_window(rs[:, :, 1])
+        values, slopes = irregularities_along(model.irregularities, nominal + p[:, 0])
+        n = len(t)
+        zero, one = np.zeros(n), np.ones(n)
+        states = np.column_stack((p, v, axle, w, zero, zero, np.full(n, -self.marker_height),
+                                  one, zero, zero, zero, one, zero, zero, zero, one,
+                                  np.zeros((n, 6)), values, slopes))
+        d = data[window, "position"] - design.origin
+        deflection = np.column_stack((dot3(d, design.lateral), dot3(d, design.normal),
+                                      dot3(rw[:, :, 1], design.normal)))
         return states, deflection
 
 

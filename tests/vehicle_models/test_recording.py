@@ -3,7 +3,8 @@
 
 Independent references: the per-sample formulation the table was built with before it was
 vectorised: the track frame point by point (``Alignment.project`` from the previous sample's
-station, ``TrackLocator.frame``) and the contact law with details on every sample
+station, ``TrackLocator.frame``; on the seed 001 elastic track the states relative to the
+track windows) and the contact law with details on every sample
 (``contact.wheelset.wheelset_rail_forces(..., details=True)``; for real profiles the float law
 ``ProfileContactKind.details_at``, untraced, with the table fed per sample). Frames and
 stations agree bit for bit (the vectorised code repeats the scalar arithmetic); the contact
@@ -27,6 +28,7 @@ from track import Alignment, RailIrregularities
 from vehicle_models import SolverSettings, VehicleModel
 from vehicle_models.contact_kinds.conical import details_rows
 from vehicle_models.recording import FramesAlong, project_along, timeseries
+from vehicle_models.track_windows import local_frame
 from vehicle_models.wheel_rail import TrackLocator
 
 SIDES = ("left", "right")
@@ -183,3 +185,52 @@ def test_profile_columns_equal_the_per_sample_float_law():
     assert np.abs(out["ws1.left.Q"]).max() > 1.0e4
     assert max(out[f"ws1.{side}.patches"].max() for side in SIDES) >= 1.0
     assert not math.isnan(float(out["ws1.outer_rail_deflection"].sum()))
+
+
+def test_columns_on_the_elastic_track_equal_the_per_sample_law():
+    """Seed 001 track masses (``straight_erri_low_elastic``): the wheelset states relative to
+    their track windows and the law per sample, as the connector computes them (window axes,
+    travel speed and design yaw rate added back, local frame with the irregularities at the
+    wheelset's station), against the columns."""
+    veh, trk = resolve_case("uz_highspeed_2axle", "straight_erri_low_elastic")
+    model = VehicleModel(veh, trk, speed=120.0 / 3.6, solver=SolverSettings())
+    model.solve(0.4)
+    assert model.state.status == "ok"
+    out = timeseries(model)
+    windows = model.windows
+    for index, name in enumerate(model.wheelset_names):
+        window = windows.names[index]
+        t = model.sensor_data(name, "position")[:, 0]
+
+        def rows(body, kind):
+            return model.sensor_data(body, kind)[:, 1:]
+
+        reference: dict[str, list] = {}
+        for k in range(len(t)):
+            rw = rows(window, "rotation")[k].reshape(3, 3)
+            rs = rows(name, "rotation")[k].reshape(3, 3)
+            lever = windows.marker_height * rw[:, 2]
+            p = rw.T @ (rows(name, "position")[k] - rows(window, "position")[k] - lever)
+            ww = rows(window, "angular_velocity")[k]
+            v = rw.T @ (rows(name, "velocity")[k]
+                        - (rows(window, "velocity")[k] + np.cross(ww, lever)))
+            w = rw.T @ (rows(name, "angular_velocity")[k] - ww)
+            station = windows.station(index, t[k])
+            v[0] += model.speed
+            w[2] += model.speed * model.alignment.curvature(station)
+            s = station + p[0]
+            frame = local_frame(model.irregularities.at(s), windows.marker_height,
+                                model.irregularities.slopes(s))
+            _, _, info = wheelset_rail_forces(tuple(p), tuple(v), tuple(rw.T @ rs[:, 1]),
+                                              tuple(w), frame, windows.contact, details=True)
+            origin, _, lateral, _ = model.alignment.frame(station)
+            shift = float((rows(window, "position")[k] - np.asarray(origin)) @ lateral)
+            reference.setdefault("track_lateral", []).append(shift)
+            reference.setdefault("y", []).append(info["lateral_displacement"] + shift)
+            for side in SIDES:
+                for key, column in (("Y", "Y"), ("Q", "Q"), ("flange_force", "flange"),
+                                    ("wear_index", "wear_index")):
+                    reference.setdefault(f"{side}.{column}", []).append(info[side][key])
+        for key, values in reference.items():
+            _close(out[f"{name}.{key}"], np.array(values), f"{name}.{key}")
+    assert np.abs(out["ws1.left.Q"]).max() > 1.0e4

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from contact.wheelset import DETAIL_KEYS, _frame_inputs, details_function, wheelset_rail_forces
+from contact.wheelset import DETAIL_KEYS, details_function, wheelset_rail_forces
 from vehicle_models.compiled_contact import compiled_contacts
 from vehicle_models.native_code import cached_optimise, native_rows
 from vehicle_models.recording import (SIDES, _frames_along, _rotations, dot3,
@@ -117,7 +117,8 @@ def conical_wheelset_columns(model, name: str, out: dict) -> None:
     """The ``{name}.*`` columns of a wheelset with the conical contact: the contact law
     with details (``contact.wheelset.details_function``, the one ``wheelset_rail_forces``
     evaluates) on every sample at once (:func:`details_rows`)."""
-    stations, frames, _ = _frames_along(model, name)
+    windows = model.windows  # seed 001 track masses: the frames of the windows below
+    stations, frames, _ = _frames_along(model, name, irregularities=windows is None)
     position = model.sensor_data(name, "position")
     times, pos = position[:, 0], position[:, 1:]
     vel = model.sensor_data(name, "velocity")[:, 1:]
@@ -126,18 +127,13 @@ def conical_wheelset_columns(model, name: str, out: dict) -> None:
     n = len(pos)
     cols = {}
     unbalanced = model.contact.imbalance_mass > 0.0
-    windows = model.windows
     if windows is not None:  # seed 001 track masses: forces relative to the deflected rails
         index = model.wheelset_names.index(name)
-        relative, deflection = windows.rail_relative_states(index)
+        states, deflection = windows.rail_relative_states(index)
         for key, column in enumerate(("track_lateral", "track_vertical", "track_roll")):
             cols[column] = deflection[:, key]
-        states = np.array([[c for vector in state[:4] for c in vector]
-                           for state in relative]).reshape(n, 12)
-        local = [state[4] for state in relative]
-        inputs = [states, np.array([_frame_inputs(fr) for fr in local]).reshape(n, 26)]
-        axle, tangent, lateral = states[:, 6:9], _column(local, "tangent", n), \
-            _column(local, "lateral", n)
+        inputs = [states]
+        axle, tangent, lateral = states[:, 6:9], states[:, 15:18], states[:, 18:21]
         shift = deflection[:, 0]
         params = windows.contact
     else:
@@ -180,6 +176,3 @@ _PER_SIDE = ("Y", "Q", "flange", "rail_deflection") + _DETAIL_COLUMNS
 #: Per wheel: ``Y``, ``Q`` and the values of ``DETAIL_KEYS``.
 _WHEEL_VALUES = 2 + len(DETAIL_KEYS)
 
-
-def _column(frames: list, field: str, n: int) -> np.ndarray:
-    return np.array([getattr(fr, field) for fr in frames], dtype=float).reshape(n, 3)
