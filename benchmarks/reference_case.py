@@ -24,8 +24,11 @@ nonlinearities on) with
   simulate``, scipy's implicit Radau, the same vehicle, track, speed and duration),
 
 each in a fresh subprocess (so the peak resident memory is that variant's, one at a time),
-and prints per variant the wall and process CPU time of the solve (the settling run of an
-equilibrium start included, the model build and post-processing not) per simulated second,
+and prints per variant the wall and process CPU time of the time integration (every
+``VehicleModel.solve``: the settling run of an equilibrium start included, the model build and
+post-processing not) per simulated second, the wall time with the model build (the run's
+``summary.json`` ``wall_time_s``: tracing or loading the contact functions, building and
+assembling the Exudyn system; in a fresh process this includes importing numba, about 0.5 s),
 with post-processing, the Newton iterations per step, the CPU ratios, each Exudyn variant's
 largest difference to the default one and the accuracy table: ``default``, ``dynamic`` and
 ``curving`` against ``reference``, the steady curving means over the circular curve
@@ -99,15 +102,17 @@ def run_variant(variant: str, duration: float, speed_kmh: float, series: str | N
     import studies
     from vehicle_models.assembly import VehicleModel
 
-    solve_cpu, newton = [0.0], {"steps": 0, "jacobians": 0, "time_steps": 0}
+    solve_cpu, solve_wall = [0.0], [0.0]
+    newton = {"steps": 0, "jacobians": 0, "time_steps": 0}
     solve = VehicleModel.solve
 
-    def timed_solve(self, run_duration):  # CPU time and Newton statistics of every solve
-        cpu = time.process_time()
+    def timed_solve(self, run_duration):  # times and Newton statistics of every solve
+        cpu, wall = time.process_time(), time.perf_counter()
         try:
             solve(self, run_duration)
         finally:
             solve_cpu[0] += time.process_time() - cpu
+            solve_wall[0] += time.perf_counter() - wall
             it = self.mbs.sys["dynamicSolver"].it
             newton["steps"] += it.newtonStepsCount
             newton["jacobians"] += it.newtonJacobiCount
@@ -125,7 +130,7 @@ def run_variant(variant: str, duration: float, speed_kmh: float, series: str | N
         t, _ = model.simulate(duration)
         wall = time.perf_counter() - start
         cpu = time.process_time() - start_cpu
-        return {"status": "ok", "simulated_s": float(t[-1]), "solve_s": wall,
+        return {"status": "ok", "simulated_s": float(t[-1]), "solve_s": wall, "run_s": wall,
                 "total_s": wall, "solve_cpu_s": cpu, "total_cpu_s": cpu, "peak_mb": _peak_mb()}
     if options is None:
         options = EXUDYN[variant][1]
@@ -147,7 +152,8 @@ def run_variant(variant: str, duration: float, speed_kmh: float, series: str | N
     mask = steady_curve_mask(result.timeseries)
     steady = {k: float(np.mean(result[k][mask])) if mask.any() else None for k in STEADY}
     return {"status": s["status"], "simulated_s": s["simulated_time_s"],
-            "solve_s": s["wall_time_s"], "total_s": time.perf_counter() - start,
+            "solve_s": solve_wall[0], "run_s": s["wall_time_s"],
+            "total_s": time.perf_counter() - start,
             "solve_cpu_s": solve_cpu[0], "total_cpu_s": time.process_time() - start_cpu,
             "peak_mb": _peak_mb(), "options": options, "newton": newton,
             "steady": steady, "peaks": {k: s[k] for k in PEAKS},
@@ -223,8 +229,9 @@ def main() -> None:
                       f"{newton['jacobians']} Jacobians")
         print(f"{VARIANTS[variant]:46s} {r['status']}, simulated {sim:.1f} s: solve "
               f"{r['solve_s']:6.2f} s wall, {r['solve_cpu_s']:6.2f} s CPU -> wall/simulated "
-              f"{r['solve_s'] / sim:.3f}, CPU/simulated {r['solve_cpu_s'] / sim:.3f} (with "
-              f"post-processing {r['total_s'] / sim:.3f} wall, {r['total_cpu_s'] / sim:.3f} CPU);"
+              f"{r['solve_s'] / sim:.3f}, CPU/simulated {r['solve_cpu_s'] / sim:.3f} (with the "
+              f"model build {r['run_s'] / sim:.3f} wall; with post-processing "
+              f"{r['total_s'] / sim:.3f} wall, {r['total_cpu_s'] / sim:.3f} CPU);"
               f" peak memory {r['peak_mb']:.0f} MB{extra}")
     ratio = {k: r["solve_cpu_s"] / r["simulated_s"] for k, r in results.items()}
     if "lagrange" in ratio:

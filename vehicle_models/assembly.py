@@ -592,20 +592,26 @@ class VehicleModel:
 
         return tangential
 
-    def _relative_yaw(self, body_a: str, body_b: str) -> float:
-        """Yaw of ``body_b``'s lateral axis relative to ``body_a``'s axes [rad]."""
-        ra, rb = self.node_rotation(body_a), self.node_rotation(body_b)
-        lat_b, x_a, y_a = rb[:, 1], ra[:, 0], ra[:, 1]
-        return math.atan2(-sum(lat_b[k] * x_a[k] for k in range(3)),
-                          sum(lat_b[k] * y_a[k] for k in range(3)))
+    @staticmethod
+    def _relative_yaw(ra: np.ndarray, rb: np.ndarray) -> float:
+        """Yaw [rad] of the lateral axis of the body with rotation matrix ``rb`` relative to
+        the axes of the body with ``ra`` (body axes to global, 3x3)."""
+        lat_b, x_a, y_a = rb[:, 1].tolist(), ra[:, 0].tolist(), ra[:, 1].tolist()
+        return math.atan2(-(lat_b[0] * x_a[0] + lat_b[1] * x_a[1] + lat_b[2] * x_a[2]),
+                          lat_b[0] * y_a[0] + lat_b[1] * y_a[1] + lat_b[2] * y_a[2])
 
     def _update_steering(self, t: float) -> None:
         st = self.vehicle["steering"]
         dt = t - self.state.__dict__.get("_steer_time", t)
         self.state.__dict__["_steer_time"] = t
+        frames = self.frame_names
+        # every body's rotation once per step (each read allocates in Exudyn)
+        rotation = {name: self.node_rotation(name)
+                    for name in (*self.wheelset_names, *frames, "car_body")
+                    if name in self.nodes}
         relative = {}
         for ws, ib in zip(self.wheelset_names, self.layout.wheelset_bogie):
-            relative[ws] = (self._relative_yaw(self.frame_names[ib], ws), ib)
+            relative[ws] = (self._relative_yaw(rotation[frames[ib]], rotation[ws]), ib)
         for ws, link in self.steering_links.items():
             if self.steering_mode == "self_steering":
                 ib = relative[ws][1]
@@ -615,7 +621,7 @@ class VehicleModel:
                 # radial position: wheelset yaw to frame dx/R, frame yaw to body x_b/R
                 ib = relative[ws][1]
                 target = (st["gain"] * link["dx"] / self.layout.bogie_x[ib]
-                          * self._relative_yaw("car_body", self.frame_names[ib]))
+                          * self._relative_yaw(rotation["car_body"], rotation[frames[ib]]))
             lag = st["lag_s"] if self.steering_mode == "forced" else 0.0
             link["command"] += (target - link["command"]) * (min(1.0, dt / lag) if lag > 0.0
                                                              else 1.0)

@@ -15,6 +15,10 @@ by the PreStep function (:meth:`CompiledContacts.update`):
   derivatives (:meth:`track.RailIrregularities.slopes`, ``curvatures``): the contact dampers
   see the rail's own rate under the moving wheel.
 
+The stations and frames of all wheelsets come from one call of
+:func:`track.alignment_tables.predicted_frames` (:mod:`vehicle_models.track_ahead`, machine
+code by default): the same functions :meth:`track.Alignment.frame` and ``frame_rates`` run.
+
 Inside the function the frame is carried to the wheelset's actual position by
 :func:`contact.wheelset.frame_ahead` over ``xi = (p - origin) . tangent``, the distance along
 the tangent from the fed origin. ``xi`` is the prediction's error: micrometres (about
