@@ -95,18 +95,15 @@ def test_frame_rates_are_the_derivatives_of_the_frame(station):
 
 
 def test_project_reports_no_convergence_as_nan_and_the_method_raises():
-    """A point far beyond the radius of curvature from a wrong guess: no convergence in 50
-    steps gives NaN from the table function, a RuntimeError from the method."""
+    """A point 240 m from a R 100 m curve with a guess far along it (found by a random
+    search): no convergence in 50 steps gives NaN from the table function, a RuntimeError
+    from the method."""
     alignment = Alignment([{"type": "curve", "length": 2000.0, "radius": 100.0,
                             "direction": "left", "cant": 0.0}], TWO_S)
-    t = alignment.tables()
-    s = at.project(t, 0.0, 100.0, 150.0)  # the curve's centre: every point is nearest
-    if s == s:  # converged somewhere: then it is a point of the circle around the centre
-        x, y = alignment.position(s)
-        assert math.hypot(x, y - 100.0) == pytest.approx(100.0, rel=1e-6)
-    else:
-        with pytest.raises(RuntimeError):
-            alignment.project(0.0, 100.0, 150.0)
+    x, y, guess = 189.54785792019572, -139.63548787034227, 292.7169778246077
+    assert math.isnan(at.project(alignment.tables(), x, y, guess))
+    with pytest.raises(RuntimeError, match="did not converge"):
+        alignment.project(x, y, guess)
 
 
 def test_compiled_functions_give_the_python_values(monkeypatch, tmp_path):

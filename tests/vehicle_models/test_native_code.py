@@ -86,3 +86,34 @@ def test_machine_code_returns_the_traced_values(monkeypatch, tmp_path):
     for a, b in ((4.0, 2.0), (-1.0, 3.0)):
         assert tuple(compiled(a, b)) == tuple(python(a, b))
     assert compiled(1.0, 0.0)[0] == float("inf")
+
+
+def test_cached_optimise_is_the_optimiser_remembered_on_disk(monkeypatch, tmp_path):
+    """Reference: contact.compiled.optimise_source itself. The cached result is its output,
+    written once under the cache folder and read back (a planted different text there is
+    what a later call returns: the cache is used, not recomputed)."""
+    from contact.compiled import optimise_source
+
+    monkeypatch.setenv("RAILWAY_EXUDYN_CACHE", str(tmp_path))
+    source = ("def traced(a, b):\n"
+              "    _t0 = a * b\n"
+              "    _t1 = _t0\n"
+              "    _t2 = a * b + 1.0\n"
+              "    return [_t1, _t2]\n")
+    first = native_code.cached_optimise(source)
+    assert first == optimise_source(source)
+    files = list((tmp_path / "native").glob("optimised_*.py"))
+    assert len(files) == 1
+    files[0].write_text(first + "# planted\n", encoding="utf-8")
+    assert native_code.cached_optimise(source).endswith("# planted\n")
+
+
+def test_native_module_switched_off_keeps_the_python_functions(monkeypatch):
+    """With the machine code switched off the module's own functions come back, and the
+    reason is recorded."""
+    from track import alignment_tables
+
+    monkeypatch.setenv(NATIVE_ENV, "0")
+    kept = native_code.native_module(alignment_tables, ("state",))
+    assert kept.state is alignment_tables.state
+    assert native_code.code_of(kept) == f"python: {NATIVE_ENV}=0"
