@@ -14,9 +14,15 @@ import pytest
 
 from contact import profile_feed
 from contact.profile_wheelset import PATCH_FEED, PATCHES, WHEEL_FEED_SIZE, ProfileContact
-from tests.contact.test_profile_wheelset import cone  # noqa: F401 - the fixture
+from tests.contact.test_profile_wheelset import cone_table
 
 SIZE = len(PATCH_FEED)
+
+
+@pytest.fixture(scope="module")
+def cone():
+    """The 1:20 cone on knife-edge rails of tests/contact/test_profile_wheelset.py."""
+    return cone_table()
 
 
 def _feed(profile: ProfileContact, side: int, shift: float) -> list:
@@ -25,7 +31,7 @@ def _feed(profile: ProfileContact, side: int, shift: float) -> list:
     return out
 
 
-def test_matched_point_is_linear_between_grid_shifts(cone):  # noqa: F811
+def test_matched_point_is_linear_between_grid_shifts(cone):
     """Between two grid shifts the tread point's rail height, axle position and radius are
     the straight line through their values at the two shifts, whichever neighbour is the
     nearer (both expansions meet at the midpoint)."""
@@ -41,7 +47,7 @@ def test_matched_point_is_linear_between_grid_shifts(cone):  # noqa: F811
             assert mid[2 + field] == pytest.approx(expected, abs=2e-9)
 
 
-def test_wheelset_feeds_are_both_wheels_feeds(cone):  # noqa: F811
+def test_wheelset_feeds_are_both_wheels_feeds(cone):
     """One row per wheelset: the left wheel's feed at its shift, then the right wheel's."""
     table, params = cone
     profile = ProfileContact(table, params)
@@ -53,7 +59,7 @@ def test_wheelset_feeds_are_both_wheels_feeds(cone):  # noqa: F811
         assert row == profile.feed(left, right)
 
 
-def test_compiled_feed_gives_the_python_values(cone, monkeypatch, tmp_path):  # noqa: F811
+def test_compiled_feed_gives_the_python_values(cone, monkeypatch, tmp_path):
     """numba (vehicle_models.native_code.native_module) on the padded numpy tables against
     Python on the lists, over and beyond the grid: equal to 1e-12."""
     pytest.importorskip("numba")

@@ -32,6 +32,11 @@ FRAME = TrackFrame(origin=(0.0, 0.0, 0.0), tangent=(1.0, 0.0, 0.0), lateral=(0.0
 def cone():
     """A 1:20 cone on rails with a 1 mm crown (knife edges), its table over +-4 mm; the rails
     laterally rigid, as under the conical law's tread."""
+    return cone_table()
+
+
+def cone_table():
+    """The table and contact parameters of the :func:`cone` fixture."""
     u = np.linspace(-0.065, 0.060, 600)
     wheel = profile_from_points(u, -LAM * u, kind="wheel", units="m", name="cone",
                                 flange_back_y=-0.070)
