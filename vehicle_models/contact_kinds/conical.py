@@ -161,7 +161,7 @@ def conical_wheelset_columns(model, name: str, out: dict) -> None:
         for key in _DETAIL_COLUMNS:
             cols[f"{side}.{key}"] = wheel[:, 2 + DETAIL_KEYS.index(key)]
     cols["outer_rail_deflection"] = outer_rail_values(
-        model.alignment.sample(stations)["curvature"], cols["left.rail_deflection"],
+        frames.curvature, cols["left.rail_deflection"],
         cols["right.rail_deflection"])
     order = (("y", "yaw", "outer_rail_deflection")
              + tuple(f"{side}.{q}" for side in SIDES for q in _PER_SIDE)

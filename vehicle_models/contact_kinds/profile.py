@@ -235,7 +235,7 @@ class ProfileContactKind(CompiledContacts):
             for key in _SIDE_KEYS:
                 cols[f"{side}.{key}"] = side_cols[key]
         cols["outer_rail_deflection"] = outer_rail_values(
-            model.alignment.sample(stations)["curvature"], cols["left.rail_deflection"],
+            frames.curvature, cols["left.rail_deflection"],
             cols["right.rail_deflection"])
         cols["a_lat"] = dot3(acc, frames.lateral)
         cols["a_vert"] = dot3(acc, frames.normal)
