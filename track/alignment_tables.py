@@ -16,7 +16,10 @@ from that tuple:
 - :func:`project`: the station of the centreline point nearest to a horizontal point,
 - :func:`predicted_frames`: for several points with their velocities, the track frame at the
   station of each point predicted one time step ahead (the feed of a simulation's contact and
-  tangential forces, ``vehicle_models.compiled_contact``).
+  tangential forces, ``vehicle_models.compiled_contact``),
+- :func:`path_stations` and :func:`frames_at`: the stations of the samples of a body's path,
+  each projected from the last, and the frames there (a simulation's post-processing,
+  ``vehicle_models.recording``).
 
 They use only float arithmetic, :mod:`math`, indexing and loops, so the same source runs in
 two ways with the same floats: in Python on the lists of :func:`tables` (what
@@ -45,6 +48,9 @@ import math
 FRAME_SIZE = 21
 PREDICTED_STATION, CURRENT_STATION, LATERAL_OFFSET = 21, 22, 23
 ROW_SIZE = 24
+#: Columns of a :func:`frames_at` row after the frame and its rates: curvature [1/m], cant [m].
+CURVATURE, CANT = 21, 22
+FRAMES_AT_SIZE = 23
 
 
 def tables(lut, inv_lut, s0, s1, k0, dk, c0, dc, h0, node_off, cells, step, inv_step,
@@ -192,6 +198,39 @@ def predicted_frames(t, points, step, stations, out):
     return n
 
 
+def path_stations(t, xs, ys, first_guess, out):
+    """Stations of the horizontal points ``(xs[k], ys[k])`` [m] of a path into ``out[k]``:
+    point ``k`` projected (:func:`project`) from the station of point ``k - 1``, point 0 from
+    ``first_guess`` [m] (a body's samples, each near the last). Returns the number of points
+    done: less than ``len(xs)`` when a projection does not converge (its ``out`` is NaN)."""
+    s = first_guess
+    for k in range(len(xs)):
+        s = project(t, xs[k], ys[k], s)
+        out[k] = s
+        if s != s:
+            return k
+    return len(xs)
+
+
+def frames_at(t, stations, out):
+    """Track frame, its rates, curvature and cant at each station [m]: row ``k`` of ``out``
+    gets :data:`FRAME_SIZE` floats as in :func:`predicted_frames`, then the curvature [1/m]
+    and the cant [m] (:data:`CURVATURE`, :data:`CANT`). Returns the number of stations."""
+    for k in range(len(stations)):
+        st = state(t, stations[k])
+        frame = frame_values(t, st)
+        rates = rate_values(t, st)
+        row = out[k]
+        for j in range(12):
+            row[j] = frame[j]
+        for j in range(9):
+            row[12 + j] = rates[j]
+        row[CURVATURE] = st[4]
+        row[CANT] = st[5]
+    return len(stations)
+
+
 __all__ = ["FRAME_SIZE", "ROW_SIZE", "PREDICTED_STATION", "CURRENT_STATION", "LATERAL_OFFSET",
-           "tables", "segment", "centre_point", "state", "frame_values", "rate_values",
-           "project", "predicted_frames"]
+           "CURVATURE", "CANT", "FRAMES_AT_SIZE", "tables", "segment", "centre_point", "state",
+           "frame_values", "rate_values", "project", "predicted_frames", "path_stations",
+           "frames_at"]

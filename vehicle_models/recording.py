@@ -4,9 +4,9 @@ Wheel-rail forces are evaluated again from the recorded wheelset states with the
 function the connectors used, so the table holds exactly the forces the integrator saw.
 
 Every column is computed for all samples at once: the stations and track frames along each
-body's path by :func:`project_along` and :class:`FramesAlong` (numpy, repeating the scalar
-arithmetic of :mod:`track.alignment_tables`, so the same floats as a point-by-point
-evaluation), the contact law with details traced into one float function and evaluated over
+body's path by :func:`project_along` and :class:`FramesAlong` (the functions of
+:mod:`track.alignment_tables` the scalar methods of :class:`track.Alignment` run, in one loop
+over the samples, as machine code by default), the contact law with details traced into one float function and evaluated over
 the rows of an array of sample states (:func:`vehicle_models.native_code.native_rows`: one
 loop in machine code, or in Python without numba; the contact kinds' ``wheelset_columns``).
 
@@ -68,6 +68,7 @@ import numpy as np
 from track import alignment_tables as tables
 from track.irregularities import SLOPE_STEP
 from vehicle_models.layout import GRAVITY
+from vehicle_models.track_ahead import alignment_kernels
 
 SIDES = ("left", "right")
 
@@ -86,110 +87,6 @@ def dot3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1] + a[..., 2] * b[..., 2]
 
 
-class _AlignmentRows:
-    """:mod:`track.alignment_tables`' ``state``, ``frame_values``, ``rate_values`` and
-    ``project`` over arrays of stations, operation for operation on the alignment's tables
-    (:meth:`track.Alignment.tables`): the same IEEE results as the scalar calls, so that the
-    columns equal those of a point-by-point evaluation bit for bit."""
-
-    def __init__(self, alignment) -> None:
-        t = alignment.tables(arrays=True)
-        self.s0, self.s1 = t[tables.S0], t[tables.S1]
-        self.k0, self.dk = t[tables.K0], t[tables.DK]
-        self.c0, self.dc = t[tables.C0], t[tables.DC]
-        self.h0 = t[tables.H0]
-        self.off, self.cells = t[tables.NODE_OFF], t[tables.CELLS]
-        self.step, self.inv_step = t[tables.STEP], t[tables.INV_STEP]
-        self.nx, self.ny = t[tables.NX], t[tables.NY]
-        self.nc, self.ns = t[tables.NC], t[tables.NS]
-        self.last, self.end = t[tables.LAST], t[tables.END_S]
-        self.end_x, self.end_y = t[tables.END_X], t[tables.END_Y]
-        self.end_cos, self.end_sin = t[tables.END_COS], t[tables.END_SIN]
-        self.inv_2s = t[tables.INV_2S]
-
-    @classmethod
-    def of(cls, alignment) -> "_AlignmentRows":
-        rows = alignment.__dict__.get("_recording_rows")
-        if rows is None:
-            rows = alignment.__dict__["_recording_rows"] = cls(alignment)
-        return rows
-
-    def segment(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Inside mask, segment index and local coordinate ``u`` (``alignment_tables.
-        segment``)."""
-        inside = (s >= 0.0) & (s <= self.end)
-        i = np.minimum(np.searchsorted(self.s1, s, side="right"), self.last)
-        return inside, i, s - self.s0[i]
-
-    def state(self, s: np.ndarray) -> tuple:
-        """``(x, y, cos H, sin H, curvature, cant)`` (``alignment_tables.state``)."""
-        inside, i, u = self.segment(s)
-        dk, k0 = self.dk[i], self.k0[i]
-        hd = self.h0[i] + u * (k0 + 0.5 * dk * u)
-        t = u * self.inv_step[i]
-        m = np.minimum(np.floor(np.maximum(t, 0.0)), self.cells[i] - 1)
-        t = t - m
-        k = self.off[i] + m.astype(int)
-        t2 = t * t
-        t3 = t2 * t
-        h01 = 3.0 * t2 - 2.0 * t3
-        h00 = 1.0 - h01
-        h = self.step[i]
-        h10 = h * (t3 - 2.0 * t2 + t)
-        h11 = h * (t3 - t2)
-        k1 = np.minimum(k + 1, len(self.nx) - 1)
-        x = h00 * self.nx[k] + h01 * self.nx[k1] + h10 * self.nc[k] + h11 * self.nc[k1]
-        y = h00 * self.ny[k] + h01 * self.ny[k1] + h10 * self.ns[k] + h11 * self.ns[k1]
-        c, sn = np.cos(hd), np.sin(hd)
-        kappa = k0 + dk * u
-        cant = self.c0[i] + self.dc[i] * u
-        before, d = s < 0.0, s - self.end
-        after = s > self.end
-        zero, one = np.zeros_like(s), np.ones_like(s)
-        x = np.where(before, s, np.where(after, self.end_x + d * self.end_cos, x))
-        y = np.where(before, 0.0, np.where(after, self.end_y + d * self.end_sin, y))
-        c = np.where(before, one, np.where(after, self.end_cos, c))
-        sn = np.where(before, zero, np.where(after, self.end_sin, sn))
-        return (x, y, c, sn, np.where(inside, kappa, 0.0), np.where(inside, cant, 0.0))
-
-    def project(self, x: np.ndarray, y: np.ndarray, guess: np.ndarray) -> np.ndarray | None:
-        """``alignment_tables.project`` of every point from its own guess (None if one has
-        not converged in 50 steps)."""
-        s = np.array(guess, dtype=float)
-        active = np.arange(len(s))
-        for _ in range(50):
-            px, py, c, sn, k, _ = self.state(s[active])
-            dx, dy = x[active] - px, y[active] - py
-            along = dx * c + dy * sn
-            den = 1.0 - k * (dy * c - dx * sn)
-            den = np.where(den < 0.2, 0.2, den)
-            ds = along / den
-            s[active] += ds
-            active = active[~((-1e-9 < ds) & (ds < 1e-9))]
-            if not len(active):
-                return s
-        return None
-
-    def rates(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """``d_lateral`` and ``d_normal`` (``alignment_tables.rate_values``), shape (n, 3)
-        each."""
-        inside, i, u = self.segment(s)
-        dk, k0 = self.dk[i], self.k0[i]
-        kappa = k0 + dk * u
-        hd = self.h0[i] + u * (k0 + 0.5 * dk * u)
-        c, sn = np.cos(hd), np.sin(hd)
-        sp = -(self.c0[i] + self.dc[i] * u) * self.inv_2s
-        dsp = -self.dc[i] * self.inv_2s
-        cp = np.sqrt(1.0 - sp * sp)
-        dcp = -sp * dsp / cp
-        d_lateral = np.column_stack((-dcp * sn - cp * kappa * c, dcp * c - cp * kappa * sn,
-                                     dsp))
-        d_normal = np.column_stack((dsp * sn + sp * kappa * c, -dsp * c + sp * kappa * sn,
-                                    dcp))
-        return (np.where(inside[:, None], d_lateral, 0.0),
-                np.where(inside[:, None], d_normal, 0.0))
-
-
 class FramesAlong:
     """Track frames at many stations, as arrays (row ``k``: :meth:`TrackLocator.frame` of
     ``stations[k]``, :class:`contact.wheelset.TrackFrame`'s fields, the same floats).
@@ -202,23 +99,31 @@ class FramesAlong:
         Rail irregularities [m] and their slopes along the track [-], in the order of
         :meth:`track.RailIrregularities.at` (left lateral, left vertical, right lateral,
         right vertical; zeros with ``irregularities=False``).
-    curvature : numpy.ndarray, shape (n,)
-        Curvature of the centreline [1/m].
+    curvature, cant : numpy.ndarray, shape (n,)
+        Curvature of the centreline [1/m] and signed cant [m] (as :meth:`track.Alignment.
+        curvature`, ``cant``).
+
+    The frames come from :func:`track.alignment_tables.frames_at` over all stations, as
+    machine code unless ``machine_code`` is False (or numba is missing).
     """
 
-    def __init__(self, locator, stations: np.ndarray, *, irregularities: bool = True) -> None:
-        rows = _AlignmentRows.of(locator.alignment)
-        x, y, c, sn, curvature, cant = rows.state(stations)
-        #: curvature of the centreline at the stations [1/m]
-        self.curvature = curvature
-        sp = -cant * rows.inv_2s  # sin(phi), phi the track roll (Alignment.frame)
-        cp = np.sqrt(1.0 - sp * sp)
-        zero = np.zeros(len(stations))
-        self.origin = np.column_stack((x, y, zero))
-        self.tangent = np.column_stack((c, sn, zero))
-        self.lateral = np.column_stack((-cp * sn, cp * c, sp))
-        self.normal = np.column_stack((sp * sn, -sp * c, cp))
-        self.d_lateral, self.d_normal = rows.rates(stations)
+    def __init__(self, locator, stations: np.ndarray, *, irregularities: bool = True,
+                 machine_code: bool = True) -> None:
+        stations = np.ascontiguousarray(stations, dtype=float)
+        kernels = alignment_kernels(machine_code=machine_code)
+        compiled = getattr(kernels, "machine_code", False)
+        rows = np.empty((len(stations), tables.FRAMES_AT_SIZE))
+        if compiled:
+            kernels.frames_at(locator.alignment.tables(arrays=True), stations, rows)
+        else:
+            out = [[0.0] * tables.FRAMES_AT_SIZE for _ in stations]
+            kernels.frames_at(locator.alignment.tables(), stations.tolist(), out)
+            rows[:] = out
+        self.origin, self.tangent = rows[:, 0:3], rows[:, 3:6]
+        self.lateral, self.normal = rows[:, 6:9], rows[:, 9:12]
+        self.d_lateral, self.d_normal = rows[:, 15:18], rows[:, 18:21]
+        #: curvature [1/m] and cant [m] of the track at the stations
+        self.curvature, self.cant = rows[:, tables.CURVATURE], rows[:, tables.CANT]
         self.irregularities, self.slopes = irregularities_along(
             locator.irregularities if irregularities else (), stations)
 
@@ -248,49 +153,36 @@ def irregularities_along(irregularities, stations: np.ndarray) -> tuple[np.ndarr
     return at(stations), (ahead - behind) * (0.5 / SLOPE_STEP)  # central differences
 
 
-def project_along(alignment, x: np.ndarray, y: np.ndarray, first_guess: float) -> np.ndarray:
+def project_along(alignment, x: np.ndarray, y: np.ndarray, first_guess: float, *,
+                  machine_code: bool = True) -> np.ndarray:
     """Stations [m] of the horizontal points ``(x[k], y[k])`` [m] of a path: point ``k``
     projected (:meth:`track.Alignment.project`) from the station of point ``k - 1``, point 0
-    from ``first_guess``, as point by point, with the same floats.
+    from ``first_guess`` (:func:`track.alignment_tables.path_stations`, as machine code by
+    default).
 
-    All points are projected at once (:class:`_AlignmentRows`), first from their distance
-    along the path, then again from their predecessor's station, repeated for the points
-    whose predecessor's station changed (a different last bit of the starting point can
-    change the last bit of the result) until none changes: then every station is the
-    projection from its predecessor's, the point-by-point recursion. Point by point from the
-    first unsettled point if that takes more than :data:`_ROUNDS` rounds or a projection
-    does not converge.
+    Raises
+    ------
+    RuntimeError
+        If a projection does not converge (as :meth:`track.Alignment.project`).
     """
+    kernels = alignment_kernels(machine_code=machine_code)
     n = len(x)
-    if n == 0:
-        return np.empty(0)
-    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
-    rows = _AlignmentRows.of(alignment)
-    s0 = alignment.project(float(x[0]), float(y[0]), first_guess)
-    path = np.concatenate(([0.0], np.cumsum(np.hypot(np.diff(x), np.diff(y)))))
-    stations = rows.project(x, y, s0 + path)
-    todo = np.arange(1, n)
-    if stations is not None:
-        stations[0] = s0
-        for _ in range(_ROUNDS):
-            if not len(todo):
-                return stations
-            again = rows.project(x[todo], y[todo], stations[todo - 1])
-            if again is None:
-                break
-            changed = todo[again != stations[todo]]
-            stations[todo] = again
-            todo = changed[changed < n - 1] + 1
+    if getattr(kernels, "machine_code", False):
+        stations = np.empty(n)
+        done = kernels.path_stations(alignment.tables(arrays=True),
+                                     np.ascontiguousarray(x, dtype=float),
+                                     np.ascontiguousarray(y, dtype=float),
+                                     float(first_guess), stations)
     else:
-        stations = np.full(n, s0)
-    first = int(todo[0]) if len(todo) else n
-    for k in range(max(first, 1), n):
-        stations[k] = alignment.project(float(x[k]), float(y[k]), float(stations[k - 1]))
+        out = [0.0] * n
+        done = kernels.path_stations(alignment.tables(), np.asarray(x, dtype=float).tolist(),
+                                     np.asarray(y, dtype=float).tolist(), float(first_guess),
+                                     out)
+        stations = np.array(out)
+    if done < n:
+        raise RuntimeError(f"Alignment.project did not converge for point ({x[done]}, "
+                           f"{y[done]}) of a path")
     return stations
-
-
-#: Rounds of :func:`project_along` before it goes on point by point.
-_ROUNDS = 64
 
 
 def _frames_along(model, name: str, *, irregularities: bool = True
@@ -299,8 +191,11 @@ def _frames_along(model, name: str, *, irregularities: bool = True
     lateral displacements of a body over the samples."""
     pos = model.sensor_data(name, "position")[:, 1:]
     guess = model.alignment.project(pos[0, 0], pos[0, 1], 0.0) if len(pos) else 0.0
-    stations = project_along(model.locator.alignment, pos[:, 0], pos[:, 1], guess)
-    frames = FramesAlong(model.locator, stations, irregularities=irregularities)
+    machine_code = model.solver.machine_code
+    stations = project_along(model.locator.alignment, pos[:, 0], pos[:, 1], guess,
+                             machine_code=machine_code)
+    frames = FramesAlong(model.locator, stations, irregularities=irregularities,
+                         machine_code=machine_code)
     return stations, frames, dot3(pos - frames.origin, frames.lateral)
 
 
@@ -333,9 +228,8 @@ def timeseries(model) -> dict[str, np.ndarray]:
     vel = model.sensor_data(lead, "velocity")[:, 1:]
     out["s"] = stations
     out["speed"] = dot3(vel, frames.tangent)
-    along = model.alignment.sample(stations)
-    out["track.curvature"] = along["curvature"]
-    out["track.cant"] = along["cant"]
+    out["track.curvature"] = frames.curvature
+    out["track.cant"] = frames.cant
     if not single:
         yaw, roll = _relative_angles(model, "car_body", frames)
         acc = model.sensor_data("car_body", "acceleration")[:, 1:]

@@ -22,7 +22,14 @@ from vehicle_models.native_code import native_module
 
 #: The functions of :mod:`track.alignment_tables` compiled together.
 KERNELS = ("segment", "centre_point", "state", "frame_values", "rate_values", "project",
-           "predicted_frames")
+           "predicted_frames", "path_stations", "frames_at")
+
+
+def alignment_kernels(*, machine_code: bool = True):
+    """:mod:`track.alignment_tables` with :data:`KERNELS` as machine code
+    (:func:`vehicle_models.native_code.native_module`; its ``machine_code`` attribute is then
+    True), or the module itself (``machine_code`` False, numba missing or switched off)."""
+    return native_module(alignment_tables, KERNELS) if machine_code else alignment_tables
 
 
 class TrackAhead:
@@ -42,7 +49,7 @@ class TrackAhead:
     def __init__(self, alignment, step: float, *, machine_code: bool = True) -> None:
         self.alignment = alignment
         self.step = float(step)
-        kernels = native_module(alignment_tables, KERNELS) if machine_code else alignment_tables
+        kernels = alignment_kernels(machine_code=machine_code)
         self.compiled = bool(getattr(kernels, "machine_code", False))
         self._kernel = kernels.predicted_frames
         self._tables = alignment.tables(arrays=self.compiled)
@@ -84,4 +91,4 @@ def track_ahead(model) -> TrackAhead:
     return ahead
 
 
-__all__ = ["KERNELS", "TrackAhead", "track_ahead"]
+__all__ = ["KERNELS", "TrackAhead", "alignment_kernels", "track_ahead"]

@@ -435,7 +435,8 @@ class TrackWindows:
         v = to_window(data[name, "velocity"] - vw)
         w = to_window(data[name, "angular_velocity"] - ww)
         nominal = model.initial_station + model.layout.wheelset_x[index] + model.speed * t
-        design = FramesAlong(model.locator, nominal, irregularities=False)
+        design = FramesAlong(model.locator, nominal, irregularities=False,
+                             machine_code=model.solver.machine_code)
         v[:, 0] = v[:, 0] + model.speed
         w[:, 2] = w[:, 2] + model.speed * design.curvature  # the design yaw rate (_design)
         axle = to_window(rs[:, :, 1])

@@ -52,9 +52,11 @@ def _close(value: np.ndarray, reference: np.ndarray, what: str) -> None:
     assert np.abs(value - reference).max() <= 1.0e-12 * max(scale, 1e-300), what
 
 
-def test_projection_along_a_path_is_the_point_by_point_one():
+@pytest.mark.parametrize("machine_code", [True, False])
+def test_projection_along_a_path_is_the_point_by_point_one(machine_code):
     """A wiggling path through a clothoid, a curve and beyond the track's end: every station
-    equal bit for bit to Alignment.project from the previous station; the frames too."""
+    equal bit for bit to Alignment.project from the previous station; the frames too (as
+    machine code and in Python)."""
     alignment = Alignment([{"type": "straight", "length": 50.0},
                            {"type": "transition", "length": 60.0},
                            {"type": "curve", "length": 80.0, "radius": 300.0,
@@ -65,14 +67,14 @@ def test_projection_along_a_path_is_the_point_by_point_one():
     x = state["x"] - wiggle * np.sin(state["heading"])
     y = state["y"] + wiggle * np.cos(state["heading"])
     first = alignment.project(x[0], y[0], 0.0)
-    stations = project_along(alignment, x, y, first)
+    stations = project_along(alignment, x, y, first, machine_code=machine_code)
     reference, guess = [], first
     for xk, yk in zip(x, y):
         guess = alignment.project(float(xk), float(yk), guess)
         reference.append(guess)
     assert np.array_equal(stations, np.array(reference))
     locator = TrackLocator(alignment, RailIrregularities([]))
-    frames = FramesAlong(locator, stations)
+    frames = FramesAlong(locator, stations, machine_code=machine_code)
     for k in (0, 10, 400, 700, 1000, 1500):
         fr = locator.frame(reference[k])
         for field in ("origin", "tangent", "lateral", "normal", "d_lateral", "d_normal"):
