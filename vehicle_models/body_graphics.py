@@ -9,6 +9,8 @@ of the rolling radius at the contact points.
 
 from __future__ import annotations
 
+import functools
+
 import exudyn.graphics as graphics
 
 BODY_COLOR = [0.45, 0.6, 0.8, 1.0]
@@ -38,11 +40,18 @@ def frame_graphics(vehicle: dict) -> list:
 
 def wheelset_graphics(vehicle: dict, contact_half_distance: float) -> list:
     """Axle and two wheels (axle along body y) in the wheelset frame."""
-    radius = vehicle["wheelset"]["rolling_radius"]
-    e = contact_half_distance
+    return list(_wheelset_shapes(float(vehicle["wheelset"]["rolling_radius"]),
+                                 float(contact_half_distance)))
+
+
+@functools.lru_cache(maxsize=16)
+def _wheelset_shapes(radius: float, e: float) -> tuple:
+    """The wheelset's shapes, built once per size and process (tessellating the cylinders of
+    four wheelsets took half of a model build, 0.19 of 0.36 s under cProfile; Exudyn copies
+    the shapes into each body)."""
     shapes = [graphics.Cylinder(pAxis=[0.0, -e, 0.0], vAxis=[0.0, 2.0 * e, 0.0], radius=0.08,
                                 color=WHEELSET_COLOR, nTiles=12)]
     for side in (1.0, -1.0):
         shapes.append(graphics.Cylinder(pAxis=[0.0, side * e - 0.065, 0.0], vAxis=[0.0, 0.13, 0.0],
                                         radius=radius, color=WHEELSET_COLOR, nTiles=24))
-    return shapes
+    return tuple(shapes)
