@@ -22,7 +22,7 @@ import numpy as np
 from studies.catalogue.curving import first_curve
 from studies.parameters import load_track, load_vehicle
 from studies.plotting import plot_histograms
-from studies.registry import load_study_config
+from studies.registry import load_study_config, study_solver_options
 from studies.results import json_text, table_csv, write_atomic
 from studies.sweep import Case, run_cases
 
@@ -113,6 +113,7 @@ def study_cases(config: dict, *, n_cases: int | None = None,
                     if item.get("type") == "random"]
     seed_low, seed_high = (int(x) for x in config["irregularity_seed_range"])
     n = int(config["cases"] if n_cases is None else n_cases)
+    options = study_solver_options(config, "tolerances")
     cases = []
     for k in range(n):
         rng = np.random.default_rng([int(config["seed"]), k])
@@ -127,7 +128,7 @@ def study_cases(config: dict, *, n_cases: int | None = None,
             labels[f"irregularity_{i}_seed"] = seed
         cases.append(Case(case_id=f"mc{k:03d}", vehicle=config["vehicle"], track=config["track"],
                           speed_kmh=speed, duration_s=float(duration_s),
-                          overrides=tuple(overrides), labels=labels,
+                          overrides=tuple(overrides), labels=labels, options=dict(options),
                           series_step_s=config.get("series_step_s")))
     return cases
 

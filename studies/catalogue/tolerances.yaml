@@ -91,3 +91,11 @@ tolerances:
       Effective conicity of the 1:20 tread (0.05 new) in service taken uniform in 0.03-0.08: an
       assumed band for moderately worn treads (issue 6 brief); strongly worn profiles with
       higher equivalent conicity are outside it.
+# Numerical settings of every run (vehicle_models.SolverSettings fields, not physics): every
+# case has contact parameters of its own, so machine code would be compiled for each case
+# (measured on one case of this study's track, 14 s at 100 km/h with a new conicity: 16.5 s of
+# CPU with machine code, of which about 11 s compiling the contact connector and the
+# post-processing function, against 8.5 s in Python). Python runs the same laws (results
+# equal to rounding, tests/vehicle_models/test_native_code.py).
+solver:
+  machine_code: false
