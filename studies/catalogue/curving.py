@@ -1,7 +1,9 @@
 """Study ``curving``: the standard vehicle through the seed 000 curves over a speed range.
 
 ``profile_cases`` in the design adds further vehicles on their own tracks and speeds (the
-standard-gauge ``manchester_vehicle1`` with S1002 wheels on UIC60 rails, the profile contact).
+standard-gauge ``manchester_vehicle1`` with S1002 wheels on UIC60 rails, the profile contact),
+each group with its own ``solver`` section if it has one (an empty one: the step policy of
+``vehicle_models.solver_settings.case_step_policy``).
 
 Per track and speed one run from the straight run-in into the circular curve; the steady values
 are means over the second half of the car body's stay on the curve. Outputs in the study folder:
@@ -52,9 +54,12 @@ def study_cases(config: dict) -> list[Case]:
     """The cases of the study design ``config``: case ids ``<track>_v<speed>`` for the study's
     vehicle, ``<vehicle>_<track>_v<speed>`` for the further groups."""
     cases = []
-    options = study_solver_options(config, "curving")
+    study_options = study_solver_options(config, "curving")
     for number, group in enumerate(case_groups(config)):
         prefix = "" if number == 0 else f"{group['vehicle']}_"
+        # a group's own ``solver`` section replaces the study's (``{}``: the step policy)
+        options = (study_options if group.get("solver") is None
+                   else study_solver_options({"solver": group["solver"]}, "curving"))
         for track_name in group["tracks"]:
             track = load_track(track_name)
             curve = first_curve(track)

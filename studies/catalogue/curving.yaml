@@ -11,6 +11,10 @@ profile_cases:
   - vehicle: manchester_vehicle1
     tracks: [curve_R600_h150_1435]
     speeds_kmh: [80, 100, 120]
+    # the profile contact is not quasi-static at 5 ms (at 120 km/h the 5 ms step below moved
+    # the steady flange force by 0.14 % and its peak by 2.9 % against a 1 ms / 1e-6 run): these
+    # cases take the step policy's (vehicle_models.solver_settings.case_step_policy)
+    solver: {}
 # each run ends when the car-body centre has covered this share of the first circular curve;
 # the steady values are means over the second half of its stay on the curve
 end_at_curve_share: 0.75

@@ -46,9 +46,14 @@ def test_curving_settings_keep_the_steady_curving_values(runs):
 
 
 def test_curving_cases_use_the_study_settings():
+    """The study's vehicle runs with the study's solver section; a profile group with its own
+    (empty) section gets no options, i.e. the step policy."""
     config = load_study_config("curving")
     cases = study_cases(config)
-    assert cases and all(case.options == config["solver"] for case in cases)
+    main = [c for c in cases if c.vehicle == config["vehicle"]]
+    profile = [c for c in cases if c.vehicle != config["vehicle"]]
+    assert main and all(case.options == config["solver"] for case in main)
+    assert profile and all(case.options == {} for case in profile)
 
 
 @pytest.mark.parametrize("solver, message", [
