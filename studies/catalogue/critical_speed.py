@@ -54,7 +54,7 @@ def _hunting_runner(case: Case) -> dict:
 
     result = simulate(case.vehicle, case.track, speed_kmh=case.speed_kmh,
                       duration_s=case.duration_s, overrides=list(case.overrides),
-                      initial_lateral_m=case.labels["disturbance_m"])
+                      initial_lateral_m=case.labels["disturbance_m"], **case.options)
     hunting = {ws: keeps_hunting(result["t"], result[f"{ws}.y"],
                                  threshold_m=case.labels["threshold_m"])
                for ws in ("ws1",)}
@@ -62,7 +62,8 @@ def _hunting_runner(case: Case) -> dict:
             "speed_kmh": case.speed_kmh, "hunting": bool(hunting["ws1"]) or
             result.status == "derailed",
             "final_amplitude_m": float(np.abs(result["ws1.y"][-len(result["t"]) // 4:]).max()),
-            "wall_time_s": result.summary["wall_time_s"]}
+            "wall_time_s": result.summary["wall_time_s"],
+            "step_policy": result.summary["step_policy"]}
 
 
 def run(out_dir: Path, *, jobs: int | None = None, progress: bool = True) -> dict:
@@ -142,13 +143,16 @@ def run(out_dir: Path, *, jobs: int | None = None, progress: bool = True) -> dic
 
 
 def _nonlinear_search(cfg: dict, vehicle: str, track: str, reference: float, out_dir: Path,
-                      probes: list, *, progress: bool, prefix: str = "") -> float | None:
+                      probes: list, *, progress: bool, prefix: str = "",
+                      solver_options: dict | None = None) -> float | None:
     """Bisection for the lowest speed [km/h] at which the disturbed vehicle keeps hunting,
     between the design's shares of ``reference`` [km/h]; each probe's summary is appended to
-    ``probes``."""
+    ``probes``. ``solver_options``: :class:`vehicle_models.SolverSettings` fields for every
+    probe (default none: the step chosen from the case, ``summary["step_policy"]``)."""
     def hunts(speed_kmh: float) -> bool:
         case = Case(case_id=f"{prefix}nonlinear_v{speed_kmh:07.2f}", vehicle=vehicle,
                     track=track, speed_kmh=speed_kmh, duration_s=cfg["run_duration_s"],
+                    options=dict(solver_options or {}),
                     labels={"disturbance_m": cfg["disturbance_m"],
                             "threshold_m": cfg["hunting_threshold_m"]})
         summary = run_cases([case], out_dir, jobs=1, progress=progress,
