@@ -34,12 +34,21 @@ the timed runs a 0.02 s run of each case loads or compiles its machine code
   cases' step; the reference is sampled at 1 ms and compared at its 2 ms samples, its 1 ms
   peak is printed too): the largest wheel load Q of all wheels. Criterion: within 2 %.
 
+- ``profile``: the profile-contact case of ``benchmarks/reference_case.py``
+  (``manchester_vehicle1``, S1002 / UIC60, ``curve_R600_h150_1435``, 120 km/h, 20 s) with
+  the default settings, 2.5, 3 and 4 ms steps at Newton 1e-4 and 1e-3 and a finer 0.5 ms /
+  1e-6 run (the reference's own convergence), each sampled at its step (2 ms at least),
+  against the reference: the steady curving means of ``reference_case.py`` within 0.1 %,
+  the sampled peaks of the flange force and Y/Q within 1 %, and their largest 2 m sliding
+  means (EN 14363's Y/Q, ``summary["evaluation"]``; the same window on the flange force)
+  within 1 %.
+
 Prints per check a table: quantity, default value, reference value, difference, tolerance,
 ok / EXCEEDED, and each run's CPU seconds (process time of the whole run, model build and
 post-processing included) per simulated second. Usage::
 
-    python benchmarks/step_accuracy.py [--only hunting|imbalance|imbalance_supports|joints]
-                                       [--quick] [--json PATH]
+    python benchmarks/step_accuracy.py [--only hunting|imbalance|imbalance_supports|joints|
+                                        profile] [--quick] [--json PATH]
 """
 
 from __future__ import annotations
@@ -56,8 +65,9 @@ from pathlib import Path
 
 import numpy as np
 
-# the project's packages from this checkout when it is not installed
+# the project's packages from this checkout when it is not installed, and reference_case
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 VEHICLE = "uz_highspeed_2axle"
 #: The reference settings of issue 15.
@@ -82,7 +92,17 @@ JOINT_TOLERANCE = 0.02
 #: Sampling of the dynamic checks [s]: the dynamic cases' step (the peaks need it; the
 #: default 10 ms would miss a 20 ms impact).
 SAMPLING_S = 2.0e-3
-CHECKS = ("hunting", "imbalance", "imbalance_supports", "joints")
+#: Settings of the ``profile`` check compared with the reference (``--quick``: the first two).
+PROFILE_SETTINGS = {
+    "default": {},
+    "finer 0.5 ms / 1e-6": {"step_s": 5.0e-4, "newton_relative_tolerance": 1.0e-6},
+    **{f"{step * 1e3:g} ms / {tol:g}": {"step_s": step, "newton_relative_tolerance": tol}
+       for step in (2.5e-3, 3.0e-3, 4.0e-3) for tol in (1.0e-4, 1.0e-3)},
+}
+STEADY_TOLERANCE, PEAK_TOLERANCE = 1.0e-3, 1.0e-2
+#: Window of the sliding means of the ``profile`` check's peaks [m] (EN 14363's 2 m).
+SLIDING_WINDOW_M = 2.0
+CHECKS = ("hunting", "imbalance", "imbalance_supports", "joints", "profile")
 
 
 def _timed(label: str, runs: list, **kwargs):
@@ -151,7 +171,7 @@ def check_hunting(quick: bool) -> dict:
                          (round(p["speed_kmh"], 3), bool(p["hunting"])) for p in probes)})
     rows = []
     if found["default"] is not None and found["reference"] is not None:
-        rows.append(_row("nonlinear critical speed [km/h]", found["default"],
+        rows.append(_row("default: nonlinear critical speed [km/h]", found["default"],
                          found["reference"], HUNTING_CRITERION_KMH, relative=False))
     return {"check": "hunting", "rows": rows, "runs": runs, "found_kmh": found,
             "notes": [f"linear critical speed (Exudyn) {linear} km/h ({linear_cpu:.1f} s CPU),"
@@ -233,10 +253,10 @@ def check_imbalance(quick: bool, *, supports: bool = False) -> dict:
     rows = []
     for key, unit in (("ws1.left.Q", "N"), ("ws1.a_vert", "m/s2")):
         (f_d, a_d), (f_r, a_r) = lines["default"][key], lines["reference"][key]
-        rows.append(_row(f"line frequency {key} [Hz]", f_d, f_r, LINE_FREQUENCY_TOLERANCE_HZ,
-                         relative=False))
-        rows.append(_row(f"line amplitude {key} [{unit}]", a_d, a_r, LINE_AMPLITUDE_TOLERANCE,
-                         relative=True))
+        rows.append(_row(f"default: line frequency {key} [Hz]", f_d, f_r,
+                         LINE_FREQUENCY_TOLERANCE_HZ, relative=False))
+        rows.append(_row(f"default: line amplitude {key} [{unit}]", a_d, a_r,
+                         LINE_AMPLITUDE_TOLERANCE, relative=True))
     name = "imbalance_supports" if supports else "imbalance"
     return {"check": name, "rows": rows, "runs": runs,
             "notes": [f"V / (2 pi r0) = {lines['default']['expected_hz']:.4f} Hz (default run's "
@@ -267,14 +287,70 @@ def check_joints(quick: bool) -> dict:
         reference = _timed(f"reference {speed:g} km/h", runs, **case, output_step_s=1.0e-3,
                            **REFERENCE)
         peak_ref = _peak_q(reference, every_s=SAMPLING_S)
-        rows.append(_row(f"peak wheel load Q at {speed:g} km/h [N]", _peak_q(default),
-                         peak_ref, JOINT_TOLERANCE, relative=True))
+        rows.append(_row(f"default: peak wheel load Q at {speed:g} km/h [N]",
+                         _peak_q(default), peak_ref, JOINT_TOLERANCE, relative=True))
         notes.append(f"{speed:g} km/h: reference peak Q at its 1 ms samples "
                      f"{_peak_q(reference):.0f} N; static wheel load "
                      f"{default.summary['static_wheel_load_N']:.0f} N; smallest Q default "
                      f"{min(default[k].min() for k in default.timeseries if k.endswith('.Q')):.0f}"
                      f" N")
     return {"check": "joints", "rows": rows, "runs": runs, "notes": notes}
+
+
+# ------------------------------------------------------------------------------- profile
+def _profile_values(result) -> dict:
+    """Steady curving means (``reference_case.STEADY``), sampled peaks and largest 2 m
+    sliding means of the flange force and Y/Q of a profile run."""
+    from reference_case import STEADY
+
+    from studies.criteria import sliding_mean
+    from studies.evaluation import resample_over_distance
+    from studies.metrics import steady_curve_mask
+
+    mask = steady_curve_mask(result.timeseries)
+    flange = {k: result[k] for k in result.timeseries if k.endswith(".flange")}
+    grid, res = resample_over_distance(result["s"], flange)
+    summary = result.summary
+    return {
+        **{f"steady mean {k}": float(np.mean(result[k][mask])) for k in STEADY},
+        "sampled peak flange force [N]": summary["max_flange_force_N"],
+        "sampled peak Y/Q": summary["max_Y_over_Q"],
+        f"{SLIDING_WINDOW_M:g} m mean peak flange force [N]": float(max(
+            sliding_mean(grid, v, SLIDING_WINDOW_M).max() for v in res.values())),
+        f"{SLIDING_WINDOW_M:g} m mean peak Y/Q (EN 14363)":
+            summary["evaluation"]["Y_over_Q_2m_max"],
+    }
+
+
+def check_profile(quick: bool, *, options: list[dict] | None = None) -> dict:
+    """The profile-contact case at larger steps (or with ``options``, a list of solver
+    option sets), against the reference."""
+    from reference_case import PROFILE_CASE
+
+    vehicle, track, speed = PROFILE_CASE
+    case = {"vehicle": vehicle, "track": track, "speed_kmh": speed, "duration_s": 20.0}
+    _warm_up(**case)
+    chosen = (PROFILE_SETTINGS if options is None
+              else {json.dumps(o, sort_keys=True): o for o in options})
+    settings = {"reference": REFERENCE, **chosen}
+    if quick:
+        settings = dict(list(settings.items())[:3])
+    runs, values = [], {}
+    for label, options in settings.items():
+        sampling = max(options.get("step_s", SAMPLING_S), SAMPLING_S)
+        values[label] = _profile_values(_timed(label, runs, **case, output_step_s=sampling,
+                                               **options))
+    rows = []
+    for label in settings:
+        if label == "reference":
+            continue
+        for key, ref in values["reference"].items():
+            tolerance = STEADY_TOLERANCE if key.startswith("steady") else PEAK_TOLERANCE
+            rows.append(_row(f"{label}: {key}", values[label][key], ref, tolerance,
+                             relative=True))
+    return {"check": "profile", "rows": rows, "runs": runs,
+            "notes": [f"{vehicle} on {track}, {speed:g} km/h, 20 s; each run sampled at its "
+                      f"step, {SAMPLING_S * 1e3:g} ms at least"]}
 
 
 def _print(report: dict) -> None:
@@ -294,14 +370,15 @@ def _print(report: dict) -> None:
         if "speeds_kmh" in run:
             print("     probes (km/h, hunting): " + ", ".join(
                 f"{v:g} {'H' if h else '-'}" for v, h in run["speeds_kmh"]))
-    print(f"   {'quantity':40s} {'default':>14s} {'reference':>14s} {'difference':>12s} "
+    width = max([40] + [len(row["quantity"]) for row in report["rows"]])
+    print(f"   {'quantity':{width}s} {'value':>14s} {'reference':>14s} {'difference':>12s} "
           f"{'tolerance':>10s}  result")
     for row in report["rows"]:
         tolerance = (f"{row['tolerance']:.1%}" if row["relative"]
                      else f"{row['tolerance']:g}")
         difference = (f"{row['difference']:+.4g} ({row['error']:.2%})" if row["relative"]
                       else f"{row['difference']:+.4g}")
-        print(f"   {row['quantity']:40s} {row['default']:14.6g} {row['reference']:14.6g} "
+        print(f"   {row['quantity']:{width}s} {row['default']:14.6g} {row['reference']:14.6g} "
               f"{difference:>12s} {tolerance:>10s}  {'ok' if row['ok'] else 'EXCEEDED'}")
     if not report["rows"]:
         print("   no comparison (a search found no critical speed)")
@@ -312,7 +389,10 @@ def main() -> None:
     parser.add_argument("--only", choices=CHECKS, default=None, help="run one check")
     parser.add_argument("--quick", action="store_true",
                         help="shorter runs (hunting 4 s probes, imbalance 4 s, joints at the "
-                             "highest speed only)")
+                             "highest speed only, profile: default and finer only)")
+    parser.add_argument("--profile-options", default=None,
+                        help="JSON list of solver option sets replacing the profile check's "
+                             "settings, e.g. '[{\"step_s\": 0.0015}]'")
     parser.add_argument("--json", default=None, help="also write the results to this file")
     args = parser.parse_args()
     chosen = [args.only] if args.only else list(CHECKS)
@@ -324,6 +404,9 @@ def main() -> None:
             report = check_hunting(args.quick)
         elif name == "joints":
             report = check_joints(args.quick)
+        elif name == "profile":
+            report = check_profile(args.quick, options=(
+                json.loads(args.profile_options) if args.profile_options else None))
         else:
             report = check_imbalance(args.quick, supports=name == "imbalance_supports")
         _print(report)
