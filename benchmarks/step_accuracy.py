@@ -37,7 +37,8 @@ the timed runs a 0.02 s run of each case loads or compiles its machine code
 - ``profile``: the profile-contact case of ``benchmarks/reference_case.py``
   (``manchester_vehicle1``, S1002 / UIC60, ``curve_R600_h150_1435``, 120 km/h, 20 s) with
   the default settings, 2.5, 3 and 4 ms steps at Newton 1e-4 and 1e-3 and a finer 0.5 ms /
-  1e-6 run (the reference's own convergence), each sampled at its step (2 ms at least),
+  1e-6 run (the reference's own convergence), each sampled at the smallest multiple of its
+  step not below 2 ms (``--profile-options``, ``--profile-speed``: other settings, speed),
   against the reference: the steady curving means of ``reference_case.py`` within 0.1 %,
   the sampled peaks of the flange force and Y/Q within 1 %, and their largest 2 m sliding
   means (EN 14363's Y/Q, ``summary["evaluation"]``; the same window on the flange force)
@@ -322,12 +323,21 @@ def _profile_values(result) -> dict:
     }
 
 
-def check_profile(quick: bool, *, options: list[dict] | None = None) -> dict:
+def _sampling(step_s: float) -> float:
+    """Output step of a run with step ``step_s`` [s]: the smallest multiple of it not below
+    :data:`SAMPLING_S` (an output period that is no multiple of the step samples at uneven
+    times)."""
+    return step_s * max(1, int(np.ceil(SAMPLING_S / step_s - 1e-9)))
+
+
+def check_profile(quick: bool, *, options: list[dict] | None = None,
+                  speed_kmh: float | None = None) -> dict:
     """The profile-contact case at larger steps (or with ``options``, a list of solver
     option sets), against the reference."""
     from reference_case import PROFILE_CASE
 
     vehicle, track, speed = PROFILE_CASE
+    speed = speed if speed_kmh is None else speed_kmh
     case = {"vehicle": vehicle, "track": track, "speed_kmh": speed, "duration_s": 20.0}
     _warm_up(**case)
     chosen = (PROFILE_SETTINGS if options is None
@@ -337,7 +347,7 @@ def check_profile(quick: bool, *, options: list[dict] | None = None) -> dict:
         settings = dict(list(settings.items())[:3])
     runs, values = [], {}
     for label, options in settings.items():
-        sampling = max(options.get("step_s", SAMPLING_S), SAMPLING_S)
+        sampling = _sampling(options.get("step_s", SAMPLING_S))
         values[label] = _profile_values(_timed(label, runs, **case, output_step_s=sampling,
                                                **options))
     rows = []
@@ -349,8 +359,8 @@ def check_profile(quick: bool, *, options: list[dict] | None = None) -> dict:
             rows.append(_row(f"{label}: {key}", values[label][key], ref, tolerance,
                              relative=True))
     return {"check": "profile", "rows": rows, "runs": runs,
-            "notes": [f"{vehicle} on {track}, {speed:g} km/h, 20 s; each run sampled at its "
-                      f"step, {SAMPLING_S * 1e3:g} ms at least"]}
+            "notes": [f"{vehicle} on {track}, {speed:g} km/h, 20 s; each run sampled at the "
+                      f"smallest multiple of its step not below {SAMPLING_S * 1e3:g} ms"]}
 
 
 def _print(report: dict) -> None:
@@ -393,6 +403,8 @@ def main() -> None:
     parser.add_argument("--profile-options", default=None,
                         help="JSON list of solver option sets replacing the profile check's "
                              "settings, e.g. '[{\"step_s\": 0.0015}]'")
+    parser.add_argument("--profile-speed", type=float, default=None,
+                        help="speed of the profile check [km/h] (default: reference_case's)")
     parser.add_argument("--json", default=None, help="also write the results to this file")
     args = parser.parse_args()
     chosen = [args.only] if args.only else list(CHECKS)
@@ -406,7 +418,8 @@ def main() -> None:
             report = check_joints(args.quick)
         elif name == "profile":
             report = check_profile(args.quick, options=(
-                json.loads(args.profile_options) if args.profile_options else None))
+                json.loads(args.profile_options) if args.profile_options else None),
+                speed_kmh=args.profile_speed)
         else:
             report = check_imbalance(args.quick, supports=name == "imbalance_supports")
         _print(report)

@@ -19,7 +19,8 @@ class SolverSettings:
     step_s : float
         Fixed time step [s]. :func:`studies.simulate` given neither a step nor a Newton
         tolerance chooses both from the case (:func:`case_step_policy`: 5 ms and 1e-3 for a
-        smooth quasi-static case, these defaults otherwise).
+        smooth quasi-static case, 1.25 ms and 1e-4 with the profile contact, these defaults
+        otherwise).
     integrator : str
         ``generalized_alpha`` (Exudyn's implicit generalized-alpha, default) or ``trapezoidal``
         (the same solver with spectral radius 1, no numerical damping).
@@ -164,6 +165,13 @@ QUASI_STATIC_NEWTON_TOLERANCE = 1.0e-3
 QUASI_STATIC_MAX_SPEED_KMH = 140.0
 
 
+#: Step of a run with the profile contact [s] (:func:`case_step_policy`), and the one taken
+#: when the sampling period is no multiple of it (a period that is no multiple of the step
+#: samples at uneven times).
+PROFILE_STEP_S = 1.25e-3
+PROFILE_FALLBACK_STEP_S = 1.0e-3
+
+
 def _is_multiple(period: float, step: float) -> bool:
     ratio = period / step
     return ratio >= 1.0 - 1e-9 and abs(ratio - round(ratio)) < 1e-9
@@ -182,9 +190,11 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
     to
     :data:`QUASI_STATIC_MAX_SPEED_KMH`, a sampling period that is a multiple of the step)
     runs with the ``curving`` study's :data:`QUASI_STATIC_STEP_S` and
-    :data:`QUASI_STATIC_NEWTON_TOLERANCE`; any other with the :class:`SolverSettings`
-    defaults (2 ms, 1e-4), which resolve the dynamic cases (hunting, the imbalance line at
-    200 km/h, the accelerations of the seed 001 track, the tilt controller's steps).
+    :data:`QUASI_STATIC_NEWTON_TOLERANCE`; a case with the profile contact with
+    :data:`PROFILE_STEP_S` (:data:`PROFILE_FALLBACK_STEP_S` when the sampling period is no
+    multiple of it) and Newton 1e-4; any other with the :class:`SolverSettings` defaults
+    (2 ms, 1e-4), which resolve the dynamic cases (hunting, the imbalance line at 200 km/h,
+    the accelerations of the seed 001 track, the tilt controller's steps).
 
     Accuracy measured on the reference case (``uz_highspeed_2axle`` on ``curve_R350_h150``,
     100 km/h, 20 s) against a 1 ms / Newton 1e-6 run: the steady curving means of the
@@ -195,7 +205,23 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
     steady means too but moved that peak Y/Q by 3.6 % at 140 km/h. The profile contact is
     not quasi-static in that sense: on ``manchester_vehicle1`` with S1002 / UIC60 on
     ``curve_R600_h150_1435`` at 120 km/h the same settings moved the steady flange force by
-    0.14 % and its peak by 2.9 % (2 ms: 0.015 % and 0.13 %).
+    0.14 % and its peak by 2.9 %. On that case, sampled at 2 ms or at the step
+    (``benchmarks/step_accuracy.py --only profile``), the peak Y/Q is a short event at the
+    curve exit: 2 ms kept the steady means within 0.04 % but moved the peak Y/Q by 1.38 %
+    and its 2 m sliding mean (EN 14363) by 1.41 % (at 100 km/h 0.07 % and 0.32 %); 1.25 ms
+    kept all within 0.69 % (the 2 m Y/Q within 0.08 %; at 100 km/h all within 0.10 %) for
+    about 18 % more CPU time; 2.5 ms moved the peak Y/Q by 1.17 % (2 m: 0.94 %), 3 ms by
+    0.82 % (0.70 %), less than 2 ms did: the error does not fall steadily with the step
+    there, so neither is taken; 4 ms moved the steady flange force by 0.12 % and the 2 m Y/Q
+    by 2.0 %. The dynamic cases' 2 ms, against the same
+    reference (``benchmarks/step_accuracy.py``): the nonlinear critical speed of
+    ``uz_highspeed_2axle`` on ``straight`` 328.47 against 328.27 km/h (bisection to
+    0.25 km/h), the imbalance line at 200 km/h at the same frequency (18.6146 Hz) with its
+    wheel-load amplitude within 0.16 % (0.17 % on the seed 001 supports) and its vertical
+    acceleration within 0.81 %, the peak wheel load over 1 mm rail-joint dips at
+    60-160 km/h within 1.59 % (at 100 km/h, both sampled at 2 ms; there a 0.25 ms run
+    sampled at the same times is 2.1 % below the 2 ms value, the 1 ms reference itself
+    0.5 %: a margin to watch).
 
     Parameters
     ----------
@@ -240,6 +266,11 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
          output_step_s is not None and not _is_multiple(output_step_s, QUASI_STATIC_STEP_S)),
     )
     reason = next((name for name, present in reasons if present), None)
+    if reason == "profile contact":
+        multiple = output_step_s is None or _is_multiple(output_step_s, PROFILE_STEP_S)
+        return {"step_s": PROFILE_STEP_S if multiple else PROFILE_FALLBACK_STEP_S,
+                "newton_relative_tolerance": SolverSettings().newton_relative_tolerance,
+                "policy": "dynamic", "reason": reason}
     if reason is not None:
         defaults = SolverSettings()
         return {"step_s": defaults.step_s,

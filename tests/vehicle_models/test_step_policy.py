@@ -2,7 +2,8 @@
 
 Requirement (issue 15): a run given neither a step nor a Newton tolerance takes the quasi-static
 settings only when nothing in the case acts faster than the vehicle's response to the
-alignment; each dynamic property alone must fall back to the 2 ms default. The accuracy of
+alignment; each dynamic property alone must fall back to the 2 ms default, the profile contact
+to its own 1.25 ms (1 ms when the sampling period is no multiple of it). The accuracy of
 the quasi-static settings is measured by benchmarks/reference_case.py against a 1 ms /
 Newton 1e-6 run (not repeated here: a slow comparison, see tests/studies/
 test_curving_settings.py).
@@ -12,7 +13,8 @@ import pytest
 
 import studies
 from studies.simulation import resolve_case
-from vehicle_models.solver_settings import (QUASI_STATIC_NEWTON_TOLERANCE, QUASI_STATIC_STEP_S,
+from vehicle_models.solver_settings import (PROFILE_FALLBACK_STEP_S, PROFILE_STEP_S,
+                                            QUASI_STATIC_NEWTON_TOLERANCE, QUASI_STATIC_STEP_S,
                                             SolverSettings, case_step_policy)
 
 
@@ -32,7 +34,6 @@ def test_smooth_curving_case_is_quasi_static(case, output_step_s):
 
 
 @pytest.mark.parametrize("change, reason", [
-    (("profile", None, None), "profile contact"),
     (("track", "irregularities", [{"type": "periodic_dip"}]), "rail irregularities"),
     (("track", "supports", {"vertical": {}}), "track supports"),
     (("wheelset", "imbalance", {"mass": 0.1}), "wheel imbalance"),
@@ -48,10 +49,7 @@ def test_each_dynamic_property_keeps_the_default_step(case, change, reason):
     veh, trk = dict(case[0]), dict(case[1])
     run = {"speed_kmh": 100.0, "initial_lateral_m": 0.0}
     where, key, value = change
-    if where == "profile":
-        veh["wheelset"] = dict(veh["wheelset"], profile="S1002")
-        trk["rail"] = dict(trk["rail"], profile="UIC60")
-    elif where == "track":
+    if where == "track":
         trk[key] = value
     elif where == "wheelset":
         veh["wheelset"] = dict(veh["wheelset"], **{key: value})
@@ -64,6 +62,32 @@ def test_each_dynamic_property_keeps_the_default_step(case, change, reason):
     assert policy == {"step_s": defaults.step_s,
                       "newton_relative_tolerance": defaults.newton_relative_tolerance,
                       "policy": "dynamic", "reason": reason}
+
+
+@pytest.mark.parametrize("output_step_s, step_s", [
+    (None, PROFILE_STEP_S), (0.01, PROFILE_STEP_S), (0.005, PROFILE_STEP_S),
+    (0.0025, PROFILE_STEP_S), (0.002, PROFILE_FALLBACK_STEP_S),
+    (0.003, PROFILE_FALLBACK_STEP_S),
+])
+@pytest.mark.parametrize("irregular", [False, True])
+def test_profile_contact_takes_its_smaller_step_dividing_the_sampling(case, output_step_s,
+                                                                     step_s, irregular):
+    """The profile contact (alone or with another dynamic property) runs at 1.25 ms, or at
+    1 ms when the sampling period is no multiple of 1.25 ms (uneven samples otherwise):
+    benchmarks/step_accuracy.py measured the 2 ms default moving the profile case's peak Y/Q
+    by 1.4 % against the 1 ms / 1e-6 reference (the issue allows 1 %), 1.25 ms by 0.7 %."""
+    veh, trk = dict(case[0]), dict(case[1])
+    veh["wheelset"] = dict(veh["wheelset"], profile="S1002")
+    trk["rail"] = dict(trk["rail"], profile="UIC60")
+    if irregular:
+        trk["irregularities"] = [{"type": "periodic_dip"}]
+    policy = case_step_policy(veh, trk, speed_kmh=100.0, initial_lateral_m=0.0,
+                              output_step_s=output_step_s)
+    assert policy == {"step_s": step_s, "newton_relative_tolerance": 1.0e-4,
+                      "policy": "dynamic", "reason": "profile contact"}
+    period = SolverSettings().output_step_s if output_step_s is None else output_step_s
+    ratio = period / policy["step_s"]
+    assert ratio == pytest.approx(round(ratio), abs=1e-9)
 
 
 def test_given_step_is_kept_and_the_policy_recorded():
