@@ -341,13 +341,20 @@ def check_profile(quick: bool, *, options: list[dict] | None = None,
     case = {"vehicle": vehicle, "track": track, "speed_kmh": speed, "duration_s": 20.0}
     _warm_up(**case)
     chosen = (PROFILE_SETTINGS if options is None
-              else {json.dumps(o, sort_keys=True): o for o in options})
+              else {(json.dumps(o, sort_keys=True) if o else "default"): o for o in options})
     settings = {"reference": REFERENCE, **chosen}
     if quick:
         settings = dict(list(settings.items())[:3])
+    from studies.simulation import resolve_case
+    from vehicle_models.solver_settings import case_step_policy
+
+    # the default run sampled at a multiple of the step its policy takes at the default
+    # sampling period (which the sampling chosen here then keeps)
+    policy_step = case_step_policy(*resolve_case(vehicle, track), speed_kmh=speed,
+                                   initial_lateral_m=0.0)["step_s"]
     runs, values = [], {}
     for label, options in settings.items():
-        sampling = _sampling(options.get("step_s", SAMPLING_S))
+        sampling = _sampling(options.get("step_s", policy_step))
         values[label] = _profile_values(_timed(label, runs, **case, output_step_s=sampling,
                                                **options))
     rows = []

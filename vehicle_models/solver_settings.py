@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass, fields
 
 INTEGRATORS = ("generalized_alpha", "trapezoidal")
@@ -165,11 +166,15 @@ QUASI_STATIC_NEWTON_TOLERANCE = 1.0e-3
 QUASI_STATIC_MAX_SPEED_KMH = 140.0
 
 
-#: Step of a run with the profile contact [s] (:func:`case_step_policy`), and the one taken
-#: when the sampling period is no multiple of it (a period that is no multiple of the step
-#: samples at uneven times).
+#: Largest step of a run with the profile contact [s] (:func:`case_step_policy`).
 PROFILE_STEP_S = 1.25e-3
-PROFILE_FALLBACK_STEP_S = 1.0e-3
+
+
+def dividing_step(period: float, largest_step: float) -> float:
+    """The largest step [s] not above ``largest_step`` [s] that divides the sampling period
+    ``period`` [s] a whole number of times (a period that is no multiple of the step samples
+    at uneven times)."""
+    return period / max(1, math.ceil(period / largest_step - 1e-9))
 
 
 def _is_multiple(period: float, step: float) -> bool:
@@ -191,8 +196,8 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
     :data:`QUASI_STATIC_MAX_SPEED_KMH`, a sampling period that is a multiple of the step)
     runs with the ``curving`` study's :data:`QUASI_STATIC_STEP_S` and
     :data:`QUASI_STATIC_NEWTON_TOLERANCE`; a case with the profile contact with
-    :data:`PROFILE_STEP_S` (:data:`PROFILE_FALLBACK_STEP_S` when the sampling period is no
-    multiple of it) and Newton 1e-4; any other with the :class:`SolverSettings` defaults
+    :data:`PROFILE_STEP_S` or the largest step below it that divides the sampling period
+    (1 ms for a 2 ms period) and Newton 1e-4; any other with the :class:`SolverSettings` defaults
     (2 ms, 1e-4), which resolve the dynamic cases (hunting, the imbalance line at 200 km/h,
     the accelerations of the seed 001 track, the tilt controller's steps).
 
@@ -210,7 +215,9 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
     curve exit: 2 ms kept the steady means within 0.04 % but moved the peak Y/Q by 1.38 %
     and its 2 m sliding mean (EN 14363) by 1.41 % (at 100 km/h 0.07 % and 0.32 %); 1.25 ms
     kept all within 0.69 % (the 2 m Y/Q within 0.08 %; at 100 km/h all within 0.10 %) for
-    about 18 % more CPU time; 2.5 ms moved the peak Y/Q by 1.17 % (2 m: 0.94 %), 3 ms by
+    25-43 % more CPU time in the solver (``benchmarks/reference_case.py --only profile``,
+    20 s: 9.1 s instead of 6.4-7.3 s on a loaded machine; 15-28 % more with the model build
+    and post-processing); 2.5 ms moved the peak Y/Q by 1.17 % (2 m: 0.94 %), 3 ms by
     0.82 % (0.70 %), less than 2 ms did: the error does not fall steadily with the step
     there, so neither is taken; 4 ms moved the steady flange force by 0.12 % and the 2 m Y/Q
     by 2.0 %. The dynamic cases' 2 ms, against the same
@@ -267,8 +274,8 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
     )
     reason = next((name for name, present in reasons if present), None)
     if reason == "profile contact":
-        multiple = output_step_s is None or _is_multiple(output_step_s, PROFILE_STEP_S)
-        return {"step_s": PROFILE_STEP_S if multiple else PROFILE_FALLBACK_STEP_S,
+        period = SolverSettings().output_step_s if output_step_s is None else output_step_s
+        return {"step_s": dividing_step(period, PROFILE_STEP_S),
                 "newton_relative_tolerance": SolverSettings().newton_relative_tolerance,
                 "policy": "dynamic", "reason": reason}
     if reason is not None:

@@ -3,7 +3,7 @@
 Requirement (issue 15): a run given neither a step nor a Newton tolerance takes the quasi-static
 settings only when nothing in the case acts faster than the vehicle's response to the
 alignment; each dynamic property alone must fall back to the 2 ms default, the profile contact
-to its own 1.25 ms (1 ms when the sampling period is no multiple of it). The accuracy of
+to its own 1.25 ms (less when the sampling period is no multiple of it). The accuracy of
 the quasi-static settings is measured by benchmarks/reference_case.py against a 1 ms /
 Newton 1e-6 run (not repeated here: a slow comparison, see tests/studies/
 test_curving_settings.py).
@@ -13,7 +13,7 @@ import pytest
 
 import studies
 from studies.simulation import resolve_case
-from vehicle_models.solver_settings import (PROFILE_FALLBACK_STEP_S, PROFILE_STEP_S,
+from vehicle_models.solver_settings import (PROFILE_STEP_S,
                                             QUASI_STATIC_NEWTON_TOLERANCE, QUASI_STATIC_STEP_S,
                                             SolverSettings, case_step_policy)
 
@@ -66,14 +66,14 @@ def test_each_dynamic_property_keeps_the_default_step(case, change, reason):
 
 @pytest.mark.parametrize("output_step_s, step_s", [
     (None, PROFILE_STEP_S), (0.01, PROFILE_STEP_S), (0.005, PROFILE_STEP_S),
-    (0.0025, PROFILE_STEP_S), (0.002, PROFILE_FALLBACK_STEP_S),
-    (0.003, PROFILE_FALLBACK_STEP_S),
+    (0.0025, PROFILE_STEP_S), (0.002, 1.0e-3), (0.003, 1.0e-3), (0.006, 1.2e-3),
+    (0.001, 1.0e-3), (0.0005, 5.0e-4),
 ])
 @pytest.mark.parametrize("irregular", [False, True])
 def test_profile_contact_takes_its_smaller_step_dividing_the_sampling(case, output_step_s,
                                                                      step_s, irregular):
     """The profile contact (alone or with another dynamic property) runs at 1.25 ms, or at
-    1 ms when the sampling period is no multiple of 1.25 ms (uneven samples otherwise):
+    the largest step below it that divides the sampling period (uneven samples otherwise):
     benchmarks/step_accuracy.py measured the 2 ms default moving the profile case's peak Y/Q
     by 1.4 % against the 1 ms / 1e-6 reference (the issue allows 1 %), 1.25 ms by 0.7 %."""
     veh, trk = dict(case[0]), dict(case[1])
@@ -83,8 +83,9 @@ def test_profile_contact_takes_its_smaller_step_dividing_the_sampling(case, outp
         trk["irregularities"] = [{"type": "periodic_dip"}]
     policy = case_step_policy(veh, trk, speed_kmh=100.0, initial_lateral_m=0.0,
                               output_step_s=output_step_s)
-    assert policy == {"step_s": step_s, "newton_relative_tolerance": 1.0e-4,
-                      "policy": "dynamic", "reason": "profile contact"}
+    assert policy["step_s"] == pytest.approx(step_s, rel=1e-12)
+    assert {k: v for k, v in policy.items() if k != "step_s"} == {
+        "newton_relative_tolerance": 1.0e-4, "policy": "dynamic", "reason": "profile contact"}
     period = SolverSettings().output_step_s if output_step_s is None else output_step_s
     ratio = period / policy["step_s"]
     assert ratio == pytest.approx(round(ratio), abs=1e-9)
