@@ -4,7 +4,8 @@ cases of issue 15 (not a test).
 Each check runs its case twice, one run at a time in this process: with the default settings
 (no step or Newton option: :func:`studies.simulate` picks them from the case,
 ``vehicle_models.solver_settings.case_step_policy``; the policy each run took is printed)
-and with the reference settings (``step_s=1e-3, newton_relative_tolerance=1e-6``). Before
+and with the reference settings (``step_s=1e-3, newton_relative_tolerance=1e-6``); both
+are given the sampling period named below (the policy takes it into account). Before
 the timed runs a 0.02 s run of each case loads or compiles its machine code
 (``SolverSettings.machine_code``), so that the CPU times printed are the runs' own.
 
@@ -33,12 +34,12 @@ the timed runs a 0.02 s run of each case loads or compiles its machine code
   joints of :data:`JOINT_DIPS` at :data:`JOINT_SPEEDS_KMH`, 2 s sampled at 2 ms (the dynamic
   cases' step; the reference is sampled at 1 ms and compared at its 2 ms samples, its 1 ms
   peak is printed too): the largest wheel load Q of all wheels. Criterion: within 2 %.
-
 - ``profile``: the profile-contact case of ``benchmarks/reference_case.py``
   (``manchester_vehicle1``, S1002 / UIC60, ``curve_R600_h150_1435``, 120 km/h, 20 s) with
   the default settings, 2.5, 3 and 4 ms steps at Newton 1e-4 and 1e-3 and a finer 0.5 ms /
   1e-6 run (the reference's own convergence), each sampled at the smallest multiple of its
-  step not below 2 ms (``--profile-options``, ``--profile-speed``: other settings, speed),
+  step (the default run's: the step its policy takes) not below 2 ms
+  (``--profile-options``, ``--profile-speed``: other settings, speed),
   against the reference: the steady curving means of ``reference_case.py`` within 0.1 %,
   the sampled peaks of the flange force and Y/Q within 1 %, and their largest 2 m sliding
   means (EN 14363's Y/Q, ``summary["evaluation"]``; the same window on the flange force)

@@ -197,9 +197,9 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
     runs with the ``curving`` study's :data:`QUASI_STATIC_STEP_S` and
     :data:`QUASI_STATIC_NEWTON_TOLERANCE`; a case with the profile contact with
     :data:`PROFILE_STEP_S` or the largest step below it that divides the sampling period
-    (1 ms for a 2 ms period) and Newton 1e-4; any other with the :class:`SolverSettings` defaults
-    (2 ms, 1e-4), which resolve the dynamic cases (hunting, the imbalance line at 200 km/h,
-    the accelerations of the seed 001 track, the tilt controller's steps).
+    (1 ms for a 2 ms period) and Newton 1e-4; any other with the :class:`SolverSettings`
+    defaults (2 ms, 1e-4), which resolve the dynamic cases (hunting, the imbalance line at
+    200 km/h, the accelerations of the seed 001 track, the tilt controller's steps).
 
     Accuracy measured on the reference case (``uz_highspeed_2axle`` on ``curve_R350_h150``,
     100 km/h, 20 s) against a 1 ms / Newton 1e-6 run: the steady curving means of the
@@ -220,8 +220,8 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
     and post-processing); 2.5 ms moved the peak Y/Q by 1.17 % (2 m: 0.94 %), 3 ms by
     0.82 % (0.70 %), less than 2 ms did: the error does not fall steadily with the step
     there, so neither is taken; 4 ms moved the steady flange force by 0.12 % and the 2 m Y/Q
-    by 2.0 %. The dynamic cases' 2 ms, against the same
-    reference (``benchmarks/step_accuracy.py``): the nonlinear critical speed of
+    by 2.0 %. The dynamic cases' 2 ms, against the same reference
+    (``benchmarks/step_accuracy.py``): the nonlinear critical speed of
     ``uz_highspeed_2axle`` on ``straight`` 328.47 against 328.27 km/h (bisection to
     0.25 km/h), the imbalance line at 200 km/h at the same frequency (18.6146 Hz) with its
     wheel-load amplitude within 0.16 % (0.17 % on the seed 001 supports) and its vertical
