@@ -31,9 +31,9 @@ the timed runs a 0.02 s run of each case loads or compiles its machine code
   irregularities, as in ``tests/vehicle_models/test_track_windows.py``), 3 s (``--quick``:
   1.2 s), after 0.4 s.
 - ``joints``: rail-joint impacts, ``uz_highspeed_2axle`` on ``straight`` with the dipped
-  joints of :data:`JOINT_DIPS` at :data:`JOINT_SPEEDS_KMH`, 2 s sampled at 2 ms (the dynamic
-  cases' step; the reference is sampled at 1 ms and compared at its 2 ms samples, its 1 ms
-  peak is printed too): the largest wheel load Q of all wheels. Criterion: within 2 %.
+  joints of :data:`JOINT_DIPS` (1 m and 0.5 m long) at :data:`JOINT_SPEEDS_KMH`, 2 s sampled
+  at 2 ms (the reference at 1 ms, compared at its 2 ms samples; its 1 ms peak is printed
+  too): the largest wheel load Q of all wheels. Criterion: within 2 %.
 - ``profile``: the profile-contact case of ``benchmarks/reference_case.py``
   (``manchester_vehicle1``, S1002 / UIC60, ``curve_R600_h150_1435``, 120 km/h, 20 s) with
   the default settings, 2.5, 3 and 4 ms steps at Newton 1e-4 and 1e-3 and a finer 0.5 ms /
@@ -82,17 +82,19 @@ IMBALANCE_SPEED_KMH = 200.0
 LINE_FREQUENCY_TOLERANCE_HZ = 0.1
 LINE_AMPLITUDE_TOLERANCE = 0.02
 #: Dipped rail joints (assumption of this benchmark, not measured values): a one-cosine dip
-#: 1 m long and 1 mm deep on both rails at every rail joint, 25 m apart (the rail length of
-#: 1520 mm jointed track, the ``rail_length`` of the seed 001 stiffness variation in
-#: ``straight_erri_low_elastic``); the first joint 20 m ahead of the car-body centre so that
-#: every wheelset crosses at least two in 2 s at 100 km/h. Deep enough to unload the wheels
-#: at 160 km/h (an impact on landing), not a measured joint.
+#: 1 mm deep on both rails at every rail joint, 25 m apart (the rail length of 1520 mm
+#: jointed track, the ``rail_length`` of the seed 001 stiffness variation in
+#: ``straight_erri_low_elastic``), the first joint 20 m ahead of the car-body centre so that
+#: every wheelset crosses at least two in 2 s at 100 km/h; 1 m long, and 0.5 m long for a
+#: sharper joint (:data:`JOINT_DIP_LENGTHS_M`). Both unload the wheels at 160 km/h (an
+#: impact on landing).
 JOINT_DIPS = [{"type": "periodic_dip", "rail": "both", "period": 25.0, "start": 20.0,
                "length": 1.0, "depth": 1.0e-3}]
+JOINT_DIP_LENGTHS_M = (1.0, 0.5)
 JOINT_SPEEDS_KMH = (100.0, 130.0, 160.0)
 JOINT_TOLERANCE = 0.02
 #: Sampling of the dynamic checks [s]: the dynamic cases' step (the peaks need it; the
-#: default 10 ms would miss a 20 ms impact).
+#: default 10 ms would miss a 20 ms impact; over rail-joint dips the policy then takes 1 ms).
 SAMPLING_S = 2.0e-3
 #: Settings of the ``profile`` check compared with the reference (``--quick``: the first two).
 PROFILE_SETTINGS = {
@@ -281,17 +283,20 @@ def check_joints(quick: bool) -> dict:
     """Peak wheel load over dipped rail joints, default vs reference."""
     speeds = JOINT_SPEEDS_KMH[-1:] if quick else JOINT_SPEEDS_KMH
     rows, runs, notes = [], [], []
-    for speed in speeds:
+    for length, speed in ((length, speed) for length in JOINT_DIP_LENGTHS_M
+                          for speed in speeds):
+        dips = [dict(dip, length=length) for dip in JOINT_DIPS]
         case = {"vehicle": VEHICLE, "track": "straight", "speed_kmh": speed, "duration_s": 2.0,
-                "overrides": {"track": {"irregularities": copy.deepcopy(JOINT_DIPS)}}}
+                "overrides": {"track": {"irregularities": dips}}}
         _warm_up(**case, output_step_s=SAMPLING_S)
-        default = _timed(f"default {speed:g} km/h", runs, **case, output_step_s=SAMPLING_S)
-        reference = _timed(f"reference {speed:g} km/h", runs, **case, output_step_s=1.0e-3,
+        name = f"{length:g} m dips, {speed:g} km/h"
+        default = _timed(f"default {name}", runs, **case, output_step_s=SAMPLING_S)
+        reference = _timed(f"reference {name}", runs, **case, output_step_s=1.0e-3,
                            **REFERENCE)
         peak_ref = _peak_q(reference, every_s=SAMPLING_S)
-        rows.append(_row(f"default: peak wheel load Q at {speed:g} km/h [N]",
+        rows.append(_row(f"default: peak wheel load Q, {name} [N]",
                          _peak_q(default), peak_ref, JOINT_TOLERANCE, relative=True))
-        notes.append(f"{speed:g} km/h: reference peak Q at its 1 ms samples "
+        notes.append(f"{name}: reference peak Q at its 1 ms samples "
                      f"{_peak_q(reference):.0f} N; static wheel load "
                      f"{default.summary['static_wheel_load_N']:.0f} N; smallest Q default "
                      f"{min(default[k].min() for k in default.timeseries if k.endswith('.Q')):.0f}"
@@ -382,7 +387,7 @@ def _print(report: dict) -> None:
             f"{p['policy']} {p['step_s'] * 1e3:g} ms / {p['newton_relative_tolerance']:g}"
             + (f" ({p['reason']})" if p.get("reason") else "") for p in policy)
         extra = f", {run['probes']} probes" if "probes" in run else ""
-        print(f"   run {run['run']:22s} {run['status']}, {run['cpu_s']:7.1f} s CPU for "
+        print(f"   run {run['run']:32s} {run['status']}, {run['cpu_s']:7.1f} s CPU for "
               f"{run['simulated_s']:g} s simulated ({run['cpu_s'] / run['simulated_s']:.3f} "
               f"CPU/simulated){extra}; step: {shown}")
         if "speeds_kmh" in run:

@@ -128,8 +128,8 @@ def simulate(vehicle: str | os.PathLike | Mapping, track: str | os.PathLike | Ma
         ``spectral_radius``, ``progress``, ...). Given neither ``step_s`` nor
         ``newton_relative_tolerance``, both are chosen from the case
         (:func:`vehicle_models.solver_settings.case_step_policy`: 5 ms and 1e-3 for a smooth
-        quasi-static case, 1.25 ms and 1e-4 with the profile contact, 2 ms and 1e-4
-        otherwise); ``summary["step_policy"]`` records the
+        quasi-static case, 1.25 ms and 1e-4 with the profile contact, 1 ms and 1e-4 over
+        rail-joint dips, 2 ms and 1e-4 otherwise); ``summary["step_policy"]`` records the
         choice (``step_s``, ``newton_relative_tolerance``, ``policy``: ``quasi_static``,
         ``dynamic`` or ``given``, and the ``reason`` of a dynamic one).
 

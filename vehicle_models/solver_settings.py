@@ -20,8 +20,8 @@ class SolverSettings:
     step_s : float
         Fixed time step [s]. :func:`studies.simulate` given neither a step nor a Newton
         tolerance chooses both from the case (:func:`case_step_policy`: 5 ms and 1e-3 for a
-        smooth quasi-static case, 1.25 ms and 1e-4 with the profile contact, these defaults
-        otherwise).
+        smooth quasi-static case, 1.25 ms and 1e-4 with the profile contact, 1 ms and 1e-4
+        over rail-joint dips, these defaults otherwise).
     integrator : str
         ``generalized_alpha`` (Exudyn's implicit generalized-alpha, default) or ``trapezoidal``
         (the same solver with spectral radius 1, no numerical damping).
@@ -168,6 +168,8 @@ QUASI_STATIC_MAX_SPEED_KMH = 140.0
 
 #: Largest step of a run with the profile contact [s] (:func:`case_step_policy`).
 PROFILE_STEP_S = 1.25e-3
+#: Largest step of a run over rail-joint dips (``periodic_dip`` irregularities) [s].
+JOINT_DIP_STEP_S = 1.0e-3
 
 
 def dividing_step(period: float, largest_step: float) -> float:
@@ -197,9 +199,11 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
     runs with the ``curving`` study's :data:`QUASI_STATIC_STEP_S` and
     :data:`QUASI_STATIC_NEWTON_TOLERANCE`; a case with the profile contact with
     :data:`PROFILE_STEP_S` or the largest step below it that divides the sampling period
-    (1 ms for a 2 ms period) and Newton 1e-4; any other with the :class:`SolverSettings`
-    defaults (2 ms, 1e-4), which resolve the dynamic cases (hunting, the imbalance line at
-    200 km/h, the accelerations of the seed 001 track, the tilt controller's steps).
+    (1 ms for a 2 ms period) and Newton 1e-4, a track with rail-joint dips likewise with
+    :data:`JOINT_DIP_STEP_S` (the smaller of the two when both apply); any other with the
+    :class:`SolverSettings` defaults (2 ms, 1e-4), which resolve the dynamic cases (hunting,
+    the imbalance line at 200 km/h, the accelerations of the seed 001 track, the tilt
+    controller's steps).
 
     Accuracy measured on the reference case (``uz_highspeed_2axle`` on ``curve_R350_h150``,
     100 km/h, 20 s) against a 1 ms / Newton 1e-6 run: the steady curving means of the
@@ -225,10 +229,13 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
     ``uz_highspeed_2axle`` on ``straight`` 328.47 against 328.27 km/h (bisection to
     0.25 km/h), the imbalance line at 200 km/h at the same frequency (18.6146 Hz) with its
     wheel-load amplitude within 0.16 % (0.17 % on the seed 001 supports) and its vertical
-    acceleration within 0.81 %, the peak wheel load over 1 mm rail-joint dips at
-    60-160 km/h within 1.59 % (at 100 km/h, both sampled at 2 ms; there a 0.25 ms run
-    sampled at the same times is 2.1 % below the 2 ms value, the 1 ms reference itself
-    0.5 %: a margin to watch).
+    acceleration within 0.81 %. Over rail-joint dips 1 mm deep (the benchmark's assumed
+    joints) 2 ms kept the peak wheel load within 1.59 % for 1 m long dips at 60-160 km/h
+    (both sampled at 2 ms; at 100 km/h a 0.25 ms run is 2.1 % below the 2 ms value) but
+    moved it by 3.79 % for 0.5 m dips at 160 km/h (1.99 % at 130 km/h; 1.25 ms: 2.1 %);
+    1 ms and Newton 1e-4 kept all six within 0.001 % of the reference, which a 0.25 ms run
+    confirms within 0.45 % (0.5 m dips, 160 km/h), for 8-22 % more CPU time than 2 ms (1 m
+    dips, 160 km/h, 10 s: 4.8-5.8 s instead of 4.5-4.8 s, whole run, loaded machine).
 
     Parameters
     ----------
@@ -257,8 +264,10 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
     imbalance = ws.get("imbalance") or {}
     profiled = (ws.get("profile", "conical") != "conical"
                 and (track.get("rail") or {}).get("profile", "none") not in (None, "none"))
+    dips = any(item.get("type") == "periodic_dip" for item in track.get("irregularities") or ())
     reasons = (
         ("profile contact", profiled),
+        ("rail-joint dips", dips),
         ("rail irregularities", bool(track.get("irregularities"))),
         ("track supports", bool(track.get("supports"))),
         ("wheel imbalance", imbalance.get("mass", 0.0) > 0.0),
@@ -273,14 +282,13 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
          output_step_s is not None and not _is_multiple(output_step_s, QUASI_STATIC_STEP_S)),
     )
     reason = next((name for name, present in reasons if present), None)
-    if reason == "profile contact":
-        period = SolverSettings().output_step_s if output_step_s is None else output_step_s
-        return {"step_s": dividing_step(period, PROFILE_STEP_S),
-                "newton_relative_tolerance": SolverSettings().newton_relative_tolerance,
-                "policy": "dynamic", "reason": reason}
     if reason is not None:
         defaults = SolverSettings()
-        return {"step_s": defaults.step_s,
+        largest = min([defaults.step_s] + [step for step, present in (
+            (PROFILE_STEP_S, profiled), (JOINT_DIP_STEP_S, dips)) if present])
+        period = defaults.output_step_s if output_step_s is None else output_step_s
+        return {"step_s": (defaults.step_s if largest == defaults.step_s
+                           else dividing_step(period, largest)),
                 "newton_relative_tolerance": defaults.newton_relative_tolerance,
                 "policy": "dynamic", "reason": reason}
     return {"step_s": QUASI_STATIC_STEP_S,

@@ -3,7 +3,8 @@
 Requirement (issue 15): a run given neither a step nor a Newton tolerance takes the quasi-static
 settings only when nothing in the case acts faster than the vehicle's response to the
 alignment; each dynamic property alone must fall back to the 2 ms default, the profile contact
-to its own 1.25 ms (less when the sampling period is no multiple of it). The accuracy of
+to its own 1.25 ms and rail-joint dips to 1 ms (less when the sampling period is no multiple
+of it). The accuracy of
 the quasi-static settings is measured by benchmarks/reference_case.py against a 1 ms /
 Newton 1e-6 run (not repeated here: a slow comparison, see tests/studies/
 test_curving_settings.py).
@@ -13,7 +14,7 @@ import pytest
 
 import studies
 from studies.simulation import resolve_case
-from vehicle_models.solver_settings import (PROFILE_STEP_S,
+from vehicle_models.solver_settings import (JOINT_DIP_STEP_S, PROFILE_STEP_S,
                                             QUASI_STATIC_NEWTON_TOLERANCE, QUASI_STATIC_STEP_S,
                                             SolverSettings, case_step_policy)
 
@@ -34,7 +35,7 @@ def test_smooth_curving_case_is_quasi_static(case, output_step_s):
 
 
 @pytest.mark.parametrize("change, reason", [
-    (("track", "irregularities", [{"type": "periodic_dip"}]), "rail irregularities"),
+    (("track", "irregularities", [{"type": "random"}]), "rail irregularities"),
     (("track", "supports", {"vertical": {}}), "track supports"),
     (("wheelset", "imbalance", {"mass": 0.1}), "wheel imbalance"),
     (("vehicle", "tilt", {"mode": "continuous"}), "tilt controller"),
@@ -80,7 +81,7 @@ def test_profile_contact_takes_its_smaller_step_dividing_the_sampling(case, outp
     veh["wheelset"] = dict(veh["wheelset"], profile="S1002")
     trk["rail"] = dict(trk["rail"], profile="UIC60")
     if irregular:
-        trk["irregularities"] = [{"type": "periodic_dip"}]
+        trk["irregularities"] = [{"type": "random"}]
     policy = case_step_policy(veh, trk, speed_kmh=100.0, initial_lateral_m=0.0,
                               output_step_s=output_step_s)
     assert policy["step_s"] == pytest.approx(step_s, rel=1e-12)
@@ -89,6 +90,27 @@ def test_profile_contact_takes_its_smaller_step_dividing_the_sampling(case, outp
     period = SolverSettings().output_step_s if output_step_s is None else output_step_s
     ratio = period / policy["step_s"]
     assert ratio == pytest.approx(round(ratio), abs=1e-9)
+
+
+@pytest.mark.parametrize("output_step_s, step_s", [
+    (None, JOINT_DIP_STEP_S), (0.002, 1.0e-3), (0.0015, 7.5e-4)])
+@pytest.mark.parametrize("profiled", [False, True])
+def test_rail_joint_dips_take_their_smaller_step(case, output_step_s, step_s, profiled):
+    """Rail-joint dips (with the profile contact too: the smaller step of the two) run at
+    1 ms or the largest step below it dividing the sampling period:
+    benchmarks/step_accuracy.py measured 2 ms moving the peak wheel load over 0.5 m long,
+    1 mm deep dips at 160 km/h by 3.8 % against the 1 ms / 1e-6 reference (the issue allows
+    2 %), 1 ms / 1e-4 by 0.001 %."""
+    veh, trk = dict(case[0]), dict(case[1])
+    trk["irregularities"] = [{"type": "random"}, {"type": "periodic_dip"}]
+    if profiled:
+        veh["wheelset"] = dict(veh["wheelset"], profile="S1002")
+        trk["rail"] = dict(trk["rail"], profile="UIC60")
+    policy = case_step_policy(veh, trk, speed_kmh=100.0, initial_lateral_m=0.0,
+                              output_step_s=output_step_s)
+    assert policy["step_s"] == pytest.approx(step_s, rel=1e-12)
+    assert policy["reason"] == ("profile contact" if profiled else "rail-joint dips")
+    assert policy["newton_relative_tolerance"] == 1.0e-4
 
 
 def test_given_step_is_kept_and_the_policy_recorded():
