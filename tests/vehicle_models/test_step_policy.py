@@ -2,7 +2,9 @@
 
 Requirement (issue 15): a run given neither a step nor a Newton tolerance takes the quasi-static
 settings only when nothing in the case acts faster than the vehicle's response to the
-alignment; each dynamic property alone must fall back to the 2 ms default. The accuracy of
+alignment; each dynamic property alone must fall back to the 2 ms default, the profile contact
+to its own 1.25 ms and rail-joint dips to 1 ms (less when the sampling period is no multiple
+of it). The accuracy of
 the quasi-static settings is measured by benchmarks/reference_case.py against a 1 ms /
 Newton 1e-6 run (not repeated here: a slow comparison, see tests/studies/
 test_curving_settings.py).
@@ -12,7 +14,8 @@ import pytest
 
 import studies
 from studies.simulation import resolve_case
-from vehicle_models.solver_settings import (QUASI_STATIC_NEWTON_TOLERANCE, QUASI_STATIC_STEP_S,
+from vehicle_models.solver_settings import (JOINT_DIP_STEP_S, PROFILE_STEP_S,
+                                            QUASI_STATIC_NEWTON_TOLERANCE, QUASI_STATIC_STEP_S,
                                             SolverSettings, case_step_policy)
 
 
@@ -32,8 +35,7 @@ def test_smooth_curving_case_is_quasi_static(case, output_step_s):
 
 
 @pytest.mark.parametrize("change, reason", [
-    (("profile", None, None), "profile contact"),
-    (("track", "irregularities", [{"type": "periodic_dip"}]), "rail irregularities"),
+    (("track", "irregularities", [{"type": "random"}]), "rail irregularities"),
     (("track", "supports", {"vertical": {}}), "track supports"),
     (("wheelset", "imbalance", {"mass": 0.1}), "wheel imbalance"),
     (("vehicle", "tilt", {"mode": "continuous"}), "tilt controller"),
@@ -48,10 +50,7 @@ def test_each_dynamic_property_keeps_the_default_step(case, change, reason):
     veh, trk = dict(case[0]), dict(case[1])
     run = {"speed_kmh": 100.0, "initial_lateral_m": 0.0}
     where, key, value = change
-    if where == "profile":
-        veh["wheelset"] = dict(veh["wheelset"], profile="S1002")
-        trk["rail"] = dict(trk["rail"], profile="UIC60")
-    elif where == "track":
+    if where == "track":
         trk[key] = value
     elif where == "wheelset":
         veh["wheelset"] = dict(veh["wheelset"], **{key: value})
@@ -64,6 +63,54 @@ def test_each_dynamic_property_keeps_the_default_step(case, change, reason):
     assert policy == {"step_s": defaults.step_s,
                       "newton_relative_tolerance": defaults.newton_relative_tolerance,
                       "policy": "dynamic", "reason": reason}
+
+
+@pytest.mark.parametrize("output_step_s, step_s", [
+    (None, PROFILE_STEP_S), (0.01, PROFILE_STEP_S), (0.005, PROFILE_STEP_S),
+    (0.0025, PROFILE_STEP_S), (0.002, 1.0e-3), (0.003, 1.0e-3), (0.006, 1.2e-3),
+    (0.001, 1.0e-3), (0.0005, 5.0e-4),
+])
+@pytest.mark.parametrize("irregular", [False, True])
+def test_profile_contact_takes_its_smaller_step_dividing_the_sampling(case, output_step_s,
+                                                                     step_s, irregular):
+    """The profile contact (alone or with another dynamic property) runs at 1.25 ms, or at
+    the largest step below it that divides the sampling period (uneven samples otherwise):
+    benchmarks/step_accuracy.py measured the 2 ms default moving the profile case's peak Y/Q
+    by 1.4 % against the 1 ms / 1e-6 reference (the issue allows 1 %), 1.25 ms by 0.7 %."""
+    veh, trk = dict(case[0]), dict(case[1])
+    veh["wheelset"] = dict(veh["wheelset"], profile="S1002")
+    trk["rail"] = dict(trk["rail"], profile="UIC60")
+    if irregular:
+        trk["irregularities"] = [{"type": "random"}]
+    policy = case_step_policy(veh, trk, speed_kmh=100.0, initial_lateral_m=0.0,
+                              output_step_s=output_step_s)
+    assert policy["step_s"] == pytest.approx(step_s, rel=1e-12)
+    assert {k: v for k, v in policy.items() if k != "step_s"} == {
+        "newton_relative_tolerance": 1.0e-4, "policy": "dynamic", "reason": "profile contact"}
+    period = SolverSettings().output_step_s if output_step_s is None else output_step_s
+    ratio = period / policy["step_s"]
+    assert ratio == pytest.approx(round(ratio), abs=1e-9)
+
+
+@pytest.mark.parametrize("output_step_s, step_s", [
+    (None, JOINT_DIP_STEP_S), (0.002, 1.0e-3), (0.0015, 7.5e-4)])
+@pytest.mark.parametrize("profiled", [False, True])
+def test_rail_joint_dips_take_their_smaller_step(case, output_step_s, step_s, profiled):
+    """Rail-joint dips (with the profile contact too: the smaller step of the two) run at
+    1 ms or the largest step below it dividing the sampling period:
+    benchmarks/step_accuracy.py measured 2 ms moving the peak wheel load over 0.5 m long,
+    1 mm deep dips at 160 km/h by 3.8 % against the 1 ms / 1e-6 reference (the issue allows
+    2 %), 1 ms / 1e-4 by 0.001 %."""
+    veh, trk = dict(case[0]), dict(case[1])
+    trk["irregularities"] = [{"type": "random"}, {"type": "periodic_dip"}]
+    if profiled:
+        veh["wheelset"] = dict(veh["wheelset"], profile="S1002")
+        trk["rail"] = dict(trk["rail"], profile="UIC60")
+    policy = case_step_policy(veh, trk, speed_kmh=100.0, initial_lateral_m=0.0,
+                              output_step_s=output_step_s)
+    assert policy["step_s"] == pytest.approx(step_s, rel=1e-12)
+    assert policy["reason"] == ("profile contact" if profiled else "rail-joint dips")
+    assert policy["newton_relative_tolerance"] == 1.0e-4
 
 
 def test_given_step_is_kept_and_the_policy_recorded():
