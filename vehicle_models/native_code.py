@@ -270,5 +270,22 @@ def native_rows(fn, *, machine_code: bool = True):
     return rows
 
 
-__all__ = ["NATIVE_ENV", "cache_root", "cached_optimise", "code_of", "native",
-           "native_module", "native_rows"]
+#: Rows (samples times wheelsets) from which a run's post-processing evaluates the contact law
+#: as machine code (:func:`rows_machine_code`). Compiling the post-processing function of a new
+#: parameter set took about 6 s on the loaded development machine, the Python rows cost about
+#: 50 us (conical) to 90 us (profile) each: compiling pays from about 100 000 rows (4
+#: wheelsets sampled every 10 ms for 250 s), not for the usual runs of a minute or less. A
+#: deterministic rule of the run itself (not of what the disk cache holds), so that a run's
+#: columns do not depend on which runs came before it.
+ROWS_WORTH_COMPILING = 100_000
+
+
+def rows_machine_code(machine_code: bool, rows: int) -> bool:
+    """Whether a post-processing of ``rows`` rows runs :func:`native_rows` as machine code:
+    with ``machine_code`` (``SolverSettings.machine_code``) from
+    :data:`ROWS_WORTH_COMPILING` rows on."""
+    return bool(machine_code) and rows >= ROWS_WORTH_COMPILING
+
+
+__all__ = ["NATIVE_ENV", "ROWS_WORTH_COMPILING", "cache_root", "cached_optimise", "code_of",
+           "native", "native_module", "native_rows", "rows_machine_code"]

@@ -144,3 +144,12 @@ def test_rows_of_a_traced_function_equal_its_calls(monkeypatch, tmp_path):
     assert native_code.code_of(python) == f"python: {NATIVE_ENV}=0"
     assert np.array_equal(python(inputs), reference)
     assert python(np.empty((0, 2))).shape == (0, 3)
+
+
+def test_post_processing_compiles_only_runs_long_enough_to_pay():
+    """The rule of the run: machine code for the post-processing's rows from
+    ROWS_WORTH_COMPILING rows on, never with machine code switched off."""
+    limit = native_code.ROWS_WORTH_COMPILING
+    assert not native_code.rows_machine_code(True, limit - 1)
+    assert native_code.rows_machine_code(True, limit)
+    assert not native_code.rows_machine_code(False, 10 * limit)

@@ -13,7 +13,7 @@ import numpy as np
 
 from contact.wheelset import DETAIL_KEYS, details_function, wheelset_rail_forces
 from vehicle_models.compiled_contact import compiled_contacts
-from vehicle_models.native_code import cached_optimise, native_rows
+from vehicle_models.native_code import cached_optimise, native_rows, rows_machine_code
 from vehicle_models.recording import (SIDES, _frames_along, _rotations, dot3,
                                       outer_rail_values)
 
@@ -148,7 +148,8 @@ def conical_wheelset_columns(model, name: str, out: dict) -> None:
     spin = unbalanced and params.imbalance_mass > 0.0
     if spin:
         inputs.append(spin_angles(model, name, times, rot)[:, None])
-    rows = details_rows(params, spin=spin, machine_code=model.solver.machine_code)
+    rows = details_rows(params, spin=spin, machine_code=rows_machine_code(
+        model.solver.machine_code, n * len(model.wheelset_names)))
     values = rows(np.column_stack(inputs)) if n else np.empty((0, 7 + 2 * _WHEEL_VALUES))
     cols["y"] = values[:, 6] + shift
     cols["yaw"] = np.arctan2(-dot3(axle, tangent), dot3(axle, lateral))

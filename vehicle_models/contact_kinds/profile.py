@@ -35,7 +35,8 @@ from contact.wheelset import TrackFrame, frame_ahead
 from vehicle_models.compiled_contact import (_FEED_INPUTS, _JOINT_INPUTS, CompiledContacts,
                                              joint_connector)
 from vehicle_models.joint_frames import joint_load, joint_state
-from vehicle_models.native_code import cached_optimise, native, native_module, native_rows
+from vehicle_models.native_code import (cached_optimise, native, native_module, native_rows,
+                                         rows_machine_code)
 from vehicle_models.recording import (SIDES, _frames_along, _rotations, dot3,
                                       outer_rail_values)
 
@@ -206,7 +207,8 @@ class ProfileContactKind(CompiledContacts):
         shifts = np.column_stack((lateral_shift - frames.irregularities[:, 0],
                                   lateral_shift - frames.irregularities[:, 2]))
         feed = np.asarray(self._feed_rows(shifts), dtype=float).reshape(n, 2 * WHEEL_FEED_SIZE)
-        rows = profile_details_law(model.contact, machine_code=model.solver.machine_code)
+        rows = profile_details_law(model.contact, machine_code=rows_machine_code(
+            model.solver.machine_code, n * len(model.wheelset_names)))
         values = rows(np.column_stack((pos, vel, axle, omega, frames.inputs(), feed))) if n \
             else np.empty((0, 7 + 2 * _WHEEL_VALUES))
         cols = {"y": values[:, 6],
