@@ -56,6 +56,22 @@ def _fallback(fn, reason: str):
     return fn
 
 
+#: numba's options for every function compiled here: cached on disk, no fast-math (the same
+#: IEEE operations in the same order), numpy's error model (a division by zero gives inf or
+#: nan, so the solver fails the step instead of an exception inside Exudyn's callback).
+JIT_OPTIONS = {"cache": True, "fastmath": False, "error_model": "numpy"}
+
+
+def _tuple_return(source: str) -> str:
+    """A traced ``source`` with its final ``return [...]`` as a tuple (numba's fixed-size
+    return), trailing blank space removed."""
+    body = source.rstrip()
+    if "return [" in body and body.endswith("]"):
+        head, _, tail = body.rpartition("return [")
+        body = head + "return (" + tail[:-1] + ")"
+    return body
+
+
 def _cached_module(numba, text: str, prefix: str):
     """The module of the Python source ``text``, written once to ``<prefix>_<hash>.py`` under
     the cache folder and imported from there (numba's cached machine code finds its module
@@ -93,16 +109,11 @@ def native(fn):
         import numba
     except ImportError:
         return _fallback(fn, "numba is not installed")
-    body = source.rstrip()
-    if "return [" in body and body.endswith("]"):  # a tuple is numba's fixed-size return
-        head, _, tail = body.rpartition("return [")
-        body = head + "return (" + tail[:-1] + ")"
+    body = _tuple_return(source)
     text = "import math as _m\n\n\n" + body + "\n"
     try:
         module = _cached_module(numba, text, "traced")
-        # numpy's error model: a division by zero gives inf/nan (the solver then fails the
-        # step) instead of raising inside Exudyn's callback
-        compiled = numba.njit(cache=True, fastmath=False, error_model="numpy")(module.traced)
+        compiled = numba.njit(**JIT_OPTIONS)(module.traced)
         argument_count = module.traced.__code__.co_argcount
         compiled(*([0.0] * argument_count))  # compile (or load) now, not in the first step
     except Exception as err:  # noqa: BLE001 - any failure keeps the Python function
@@ -143,8 +154,7 @@ def native_module(module, functions: tuple[str, ...]):
         copy = _cached_module(numba, text, prefix)
         if not getattr(copy, "machine_code", False):
             for name in functions:
-                setattr(copy, name, numba.njit(cache=True, fastmath=False,
-                                               error_model="numpy")(getattr(copy, name)))
+                setattr(copy, name, numba.njit(**JIT_OPTIONS)(getattr(copy, name)))
             copy.machine_code = True
     except Exception as err:  # noqa: BLE001 - any failure keeps the Python module
         return _fallback_module(module, f"numba could not prepare {module.__name__}: "
@@ -238,12 +248,9 @@ def native_rows(fn, *, machine_code: bool = True):
         return _python_rows(fn, outputs, "numba is not installed")
     import numpy as np
 
-    body = source.rstrip()
-    if "return [" in body and body.endswith("]"):  # a tuple is numba's fixed-size return
-        head, _, tail = body.rpartition("return [")
-        body = head + "return (" + tail[:-1] + ")"
+    body = _tuple_return(source)
     count = fn.__code__.co_argcount
-    options = "cache=True, fastmath=False, error_model='numpy'"
+    options = ", ".join(f"{key}={value!r}" for key, value in JIT_OPTIONS.items())
     loop = (f"@_nb.njit({options})\n"
             "def rows(x, out):\n"
             "    for k in range(x.shape[0]):\n"
