@@ -6,10 +6,10 @@ function the connectors used, so the table holds exactly the forces the integrat
 Every column is computed for all samples at once: the stations and track frames along each
 body's path by :func:`project_along` and :class:`FramesAlong` (the functions of
 :mod:`track.alignment_tables` the scalar methods of :class:`track.Alignment` run, in one loop
-over the samples, as machine code by default), the contact law with details traced into one float function and evaluated over
-the rows of an array of sample states (:func:`vehicle_models.native_code.native_rows`: one
-loop in Python, or in machine code for runs long enough to pay for compiling it,
-:func:`vehicle_models.native_code.rows_machine_code`; the contact kinds' ``wheelset_columns``).
+over the samples, as machine code by default), the contact law with details traced into one
+float function and evaluated on all rows of an array of sample states at once
+(:func:`contact.vectorised.row_function`: the traced statements on numpy arrays; the contact
+kinds' ``wheelset_columns``).
 
 Column names and units (i counts wheelsets and bogies from the front, side is left/right):
 

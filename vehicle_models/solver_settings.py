@@ -92,11 +92,10 @@ class SolverSettings:
         C++, default; Python where ``exudyn.symbolic`` is missing) or ``python``.
     machine_code : bool
         Run as machine code (numba, :mod:`vehicle_models.native_code`; default True): the
-        ``compiled`` contact connectors (cached on disk per parameter set), the
-        post-processing's contact law for long runs
-        (:func:`vehicle_models.native_code.rows_machine_code`), the PreStep's track ahead and
-        profile table feed and the post-processing's frames along the path (one compile per
-        machine). The first run of a new vehicle/track parameter set compiles for several
+        ``compiled`` contact connectors (cached on disk per parameter set), the PreStep's
+        track ahead and profile table feed and the post-processing's frames along the path
+        (one compile per machine). The post-processing's contact law runs on numpy arrays
+        either way (:func:`contact.vectorised.row_function`). The first run of a new vehicle/track parameter set compiles for several
         seconds (about 5 s measured on a loaded machine), later runs and a sweep's other
         speeds load it; a study whose every
         case has parameters of its own (a Monte Carlo: ``tolerances``) runs faster with

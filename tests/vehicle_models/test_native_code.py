@@ -117,39 +117,3 @@ def test_native_module_switched_off_keeps_the_python_functions(monkeypatch):
     kept = native_code.native_module(alignment_tables, ("state",))
     assert kept.state is alignment_tables.state
     assert native_code.code_of(kept) == f"python: {NATIVE_ENV}=0"
-
-
-def test_rows_of_a_traced_function_equal_its_calls(monkeypatch, tmp_path):
-    """``native_rows``: row k of the result is ``fn(*inputs[k])`` (reference: the Python
-    function called per row), compiled and switched off; ``code_of`` says which."""
-    from contact.compiled import compile_law
-    from vehicle_models.native_code import native_rows
-
-    def law(x, y, ops):
-        return (ops.sqrt(x * x + y * y), ops.select(x > y, lambda: x - y, lambda: 0.0), x / y)
-
-    fn = compile_law(law, ("x", "y"))
-    inputs = np.random.default_rng(5).uniform(0.1, 2.0, (40, 2))
-    reference = np.array([fn(*row) for row in inputs.tolist()])
-    monkeypatch.setenv("RAILWAY_EXUDYN_CACHE", str(tmp_path))
-    monkeypatch.setenv(NATIVE_ENV, "1")
-    compiled = native_rows(fn)
-    assert native_code.code_of(compiled) == "numba"
-    assert np.array_equal(compiled(inputs), reference)
-    assert list((tmp_path / "native").glob("rows_*.py"))
-    assert native_code.code_of(native_rows(fn, machine_code=False)) == \
-        "python: machine_code=False"
-    monkeypatch.setenv(NATIVE_ENV, "0")
-    python = native_rows(fn)
-    assert native_code.code_of(python) == f"python: {NATIVE_ENV}=0"
-    assert np.array_equal(python(inputs), reference)
-    assert python(np.empty((0, 2))).shape == (0, 3)
-
-
-def test_post_processing_compiles_only_runs_long_enough_to_pay():
-    """The rule of the run: machine code for the post-processing's rows from
-    ROWS_WORTH_COMPILING rows on, never with machine code switched off."""
-    limit = native_code.ROWS_WORTH_COMPILING
-    assert not native_code.rows_machine_code(True, limit - 1)
-    assert native_code.rows_machine_code(True, limit)
-    assert not native_code.rows_machine_code(False, 10 * limit)

@@ -8,8 +8,8 @@ track windows) and the contact law with details on every sample
 (``contact.wheelset.wheelset_rail_forces(..., details=True)``; for real profiles the float law
 ``ProfileContactKind.details_at``, untraced, with the table fed per sample). Frames and
 stations agree bit for bit (the vectorised code repeats the scalar arithmetic); the contact
-columns to 1e-12 of each column's largest value (the machine code's math library may differ
-in the last bit).
+columns to 1e-12 of each column's largest value (numpy's math functions, which evaluate the law
+over all samples at once, may differ from :mod:`math` in the last bit).
 """
 
 from __future__ import annotations
@@ -131,8 +131,10 @@ def test_conical_columns_equal_the_per_sample_law(conical_run):
     assert flanging > 0  # the flange branches of the law were evaluated
 
 
-def test_python_rows_equal_the_machine_code(conical_run):
-    """``details_rows`` with and without machine code on the same recorded inputs."""
+def test_vectorised_rows_equal_the_traced_law_per_row(conical_run):
+    """``details_rows`` (the traced law rewritten for arrays) against the same traced
+    function called row by row on Python floats, on states near the rails (flanging
+    included)."""
     model, _ = conical_run
     rng = np.random.default_rng(3)
     frames = FramesAlong(model.locator, np.linspace(200.0, 300.0, 50))
@@ -140,11 +142,12 @@ def test_python_rows_equal_the_machine_code(conical_run):
                               + 0.005 * rng.standard_normal((50, 1)) * frames.lateral,
                               27.0 * frames.tangent, frames.lateral, 60.0 * frames.lateral))
     inputs = np.column_stack((states, frames.inputs(), rng.uniform(0.0, 6.0, (50, 1))))
-    python = details_rows(model.contact, spin=True, machine_code=False)(inputs)
-    machine = details_rows(model.contact, spin=True, machine_code=True)(inputs)
-    assert python.shape == machine.shape == (50, 7 + 2 * (2 + len(DETAIL_KEYS)))
-    for j in range(python.shape[1]):
-        _close(machine[:, j], python[:, j], f"value {j}")
+    rows = details_rows(model.contact, spin=True)
+    values = rows(inputs)
+    reference = np.array([rows.function(*row) for row in inputs.tolist()])
+    assert values.shape == reference.shape == (50, 7 + 2 * (2 + len(DETAIL_KEYS)))
+    for j in range(values.shape[1]):
+        _close(values[:, j], reference[:, j], f"value {j}")
 
 
 def test_profile_columns_equal_the_per_sample_float_law():

@@ -11,9 +11,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from contact.vectorised import row_function
 from contact.wheelset import DETAIL_KEYS, details_function, wheelset_rail_forces
 from vehicle_models.compiled_contact import compiled_contacts
-from vehicle_models.native_code import cached_optimise, native_rows, rows_machine_code
+from vehicle_models.native_code import cached_optimise
 from vehicle_models.recording import (SIDES, _frames_along, _rotations, dot3,
                                       outer_rail_values)
 
@@ -96,14 +97,14 @@ class ConicalContactKind:
         conical_wheelset_columns(self.model, name, out)
 
 
-def details_rows(params, *, spin: bool, machine_code: bool = True):
+def details_rows(params, *, spin: bool):
     """``contact.wheelset.details_function`` over the rows of an array of states
-    (:func:`vehicle_models.native_code.native_rows`; cached on ``params``)."""
+    (:func:`contact.vectorised.row_function`; cached on ``params``)."""
     cache = params.__dict__.setdefault("_traced_laws", {})
-    key = ("details_rows", spin, machine_code)
+    key = ("details_rows", spin)
     if key not in cache:
         law = details_function(params, spin=spin, optimise=cached_optimise)
-        cache[key] = native_rows(law, machine_code=machine_code)
+        cache[key] = row_function(law)
     return cache[key]
 
 
@@ -148,8 +149,7 @@ def conical_wheelset_columns(model, name: str, out: dict) -> None:
     spin = unbalanced and params.imbalance_mass > 0.0
     if spin:
         inputs.append(spin_angles(model, name, times, rot)[:, None])
-    rows = details_rows(params, spin=spin, machine_code=rows_machine_code(
-        model.solver.machine_code, n * len(model.wheelset_names)))
+    rows = details_rows(params, spin=spin)
     values = rows(np.column_stack(inputs)) if n else np.empty((0, 7 + 2 * _WHEEL_VALUES))
     cols["y"] = values[:, 6] + shift
     cols["yaw"] = np.arctan2(-dot3(axle, tangent), dot3(axle, lateral))

@@ -31,12 +31,12 @@ from contact.ops import FLOAT
 from contact.profile_wheelset import (PATCH_DETAIL_KEYS, PATCH_FEED, PATCHES,
                                       PROFILE_DETAIL_KEYS, WHEEL_FEED_SIZE, ProfileContact,
                                       profile_forces_in_global_axes)
+from contact.vectorised import row_function
 from contact.wheelset import TrackFrame, frame_ahead
 from vehicle_models.compiled_contact import (_FEED_INPUTS, _JOINT_INPUTS, CompiledContacts,
                                              joint_connector)
 from vehicle_models.joint_frames import joint_load, joint_state
-from vehicle_models.native_code import (cached_optimise, native, native_module, native_rows,
-                                         rows_machine_code)
+from vehicle_models.native_code import cached_optimise, native, native_module
 from vehicle_models.recording import (SIDES, _frames_along, _rotations, dot3,
                                       outer_rail_values)
 
@@ -207,8 +207,7 @@ class ProfileContactKind(CompiledContacts):
         shifts = np.column_stack((lateral_shift - frames.irregularities[:, 0],
                                   lateral_shift - frames.irregularities[:, 2]))
         feed = np.asarray(self._feed_rows(shifts), dtype=float).reshape(n, 2 * WHEEL_FEED_SIZE)
-        rows = profile_details_law(model.contact, machine_code=rows_machine_code(
-            model.solver.machine_code, n * len(model.wheelset_names)))
+        rows = profile_details_law(model.contact)
         values = rows(np.column_stack((pos, vel, axle, omega, frames.inputs(), feed))) if n \
             else np.empty((0, 7 + 2 * _WHEEL_VALUES))
         cols = {"y": values[:, 6],
@@ -259,16 +258,16 @@ _FRAME_INPUTS = tuple(f"{v}_{k}" for v in ("origin", "tangent", "lateral", "norm
     for side in ("left", "right") for kind in ("lateral", "vertical"))
 
 
-def profile_details_law(params, *, machine_code: bool = True):
+def profile_details_law(params):
     """:meth:`ProfileContactKind.details_at`'s law traced into one float function and
-    evaluated over the rows of an array (:func:`vehicle_models.native_code.native_rows`;
+    evaluated over the rows of an array (:func:`contact.vectorised.row_function`;
     cached on ``params``): a row is the wheelset's position, velocity, axle and angular
     velocity (3 each, global), the track frame's fields (``FramesAlong.inputs``) and the
     table's feed at its shift (``2 WHEEL_FEED_SIZE``); its values the force and moment (6),
     the lateral displacement, then per wheel (left, right) ``Y``, ``Q``, the total normal
     force and the values of ``PROFILE_DETAIL_KEYS``."""
     cache = params.__dict__.setdefault("_traced_laws", {})
-    key = ("profile_details_rows", machine_code)
+    key = ("profile_details_rows",)
     fn = cache.get(key)
     if fn is not None:
         return fn
@@ -293,5 +292,5 @@ def profile_details_law(params, *, machine_code: bool = True):
     law.__name__ = "profile_contact_details"
     fn = compile_law(law, _STATE_INPUTS + _FRAME_INPUTS + _PROFILE_INPUTS,
                      optimise=cached_optimise)
-    fn = cache[key] = native_rows(fn, machine_code=machine_code)
+    fn = cache[key] = row_function(fn)
     return fn
