@@ -94,34 +94,88 @@ def _cached_module(numba, text: str, prefix: str):
     return module
 
 
-def native(fn):
+def native(fn, *, packed: tuple[int, tuple[int, ...]] | None = None):
     """``fn`` (a traced function with its ``source``, returning a list) as machine code.
 
     Returns a callable with the same arguments returning the same floats (a tuple instead of
     a list), or ``fn`` itself when numba is missing, switched off (:data:`NATIVE_ENV`) or fails.
+
+    ``packed = (start, sizes)``: the returned callable takes the ``sum(sizes)`` arguments from
+    ``start`` on as ``len(sizes)`` float64 arrays of those sizes instead (the other arguments
+    stay floats, before and after them): numba checks the type of every argument of a call,
+    about 30 ns each, so that the profile connector's 116 floats cost 5.1 us a call and 11
+    floats with two arrays 1.8 us (measured in a loop). Without machine code the same
+    calling convention is kept (:func:`packed_arguments`).
     """
     if os.environ.get(NATIVE_ENV, "1") == "0":
-        return _fallback(fn, f"{NATIVE_ENV}=0")
+        return _fallback(_python_packed(fn, packed), f"{NATIVE_ENV}=0")
     source = getattr(fn, "source", None)
     if source is None:
-        return _fallback(fn, "no traced source")
+        return _fallback(_python_packed(fn, packed), "no traced source")
     try:
         import numba
     except ImportError:
-        return _fallback(fn, "numba is not installed")
+        return _fallback(_python_packed(fn, packed), "numba is not installed")
     body = _tuple_return(source)
     text = "import math as _m\n\n\n" + body + "\n"
+    argument_count = fn.__code__.co_argcount
+    if packed is not None:
+        text = (f"import numba as _nb\n{text}\n\n_traced = _nb.njit(**{JIT_OPTIONS!r})(traced)"
+                f"\n\n\n{_packed_source(argument_count, *packed)}")
     try:
-        module = _cached_module(numba, text, "traced")
-        compiled = numba.njit(**JIT_OPTIONS)(module.traced)
-        argument_count = module.traced.__code__.co_argcount
-        compiled(*([0.0] * argument_count))  # compile (or load) now, not in the first step
+        module = _cached_module(numba, text, "traced" if packed is None else "packed")
+        if packed is None:
+            compiled = numba.njit(**JIT_OPTIONS)(module.traced)
+            compiled(*([0.0] * argument_count))  # compile (or load) now, not in the first step
+        else:
+            import numpy as np
+
+            start, sizes = packed
+            compiled = numba.njit(**JIT_OPTIONS)(module.packed)
+            compiled(*([0.0] * start), *[np.zeros(n) for n in sizes],
+                     *([0.0] * (argument_count - start - sum(sizes))))
     except Exception as err:  # noqa: BLE001 - any failure keeps the Python function
-        return _fallback(fn, f"numba could not compile the traced function: "
-                             f"{type(err).__name__}")
+        return _fallback(_python_packed(fn, packed),
+                         f"numba could not compile the traced function: {type(err).__name__}")
     compiled.source = source
     compiled.machine_code = True
     return compiled
+
+
+def _packed_source(count: int, start: int, sizes: tuple[int, ...]) -> str:
+    """Source of ``packed(...)``: ``traced``'s ``count`` arguments with those from ``start``
+    on taken from arrays of ``sizes`` (see :func:`native`)."""
+    names = [f"x{i}" for i in range(count)]
+    arrays = [f"a{j}" for j in range(len(sizes))]
+    inner, k = list(names[:start]), start
+    for array, size in zip(arrays, sizes):
+        inner += [f"{array}[{i}]" for i in range(size)]
+        k += size
+    outer = names[:start] + arrays + names[k:]
+    inner += names[k:]
+    return (f"def packed({', '.join(outer)}):\n"
+            f"    return _traced({', '.join(inner)})\n")
+
+
+def packed_arguments(fn, start: int, sizes: tuple[int, ...]):
+    """``fn`` called with the calling convention of :func:`native`'s ``packed``, in Python:
+    the arrays (or lists) from argument ``start`` on are expanded into floats."""
+    count = len(sizes)
+
+    def call(*args):
+        flat = list(args[:start])
+        for group in args[start:start + count]:
+            flat += group.tolist() if hasattr(group, "tolist") else group
+        flat += args[start + count:]
+        return fn(*flat)
+
+    call.source = getattr(fn, "source", None)
+    call.function = fn
+    return call
+
+
+def _python_packed(fn, packed):
+    return fn if packed is None else packed_arguments(fn, *packed)
 
 
 def native_module(module, functions: tuple[str, ...]):
@@ -204,4 +258,4 @@ def cached_optimise(source: str) -> str:
 
 
 __all__ = ["NATIVE_ENV", "cache_root", "cached_optimise", "code_of", "native",
-           "native_module"]
+           "native_module", "packed_arguments"]

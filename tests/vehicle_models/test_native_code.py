@@ -117,3 +117,31 @@ def test_native_module_switched_off_keeps_the_python_functions(monkeypatch):
     kept = native_code.native_module(alignment_tables, ("state",))
     assert kept.state is alignment_tables.state
     assert native_code.code_of(kept) == f"python: {NATIVE_ENV}=0"
+
+
+def test_packed_arguments_give_the_floats_of_the_flat_call(monkeypatch, tmp_path):
+    """``native(fn, packed=...)``: arguments 1-3 and 4-5 as two arrays, the last one a float;
+    the same floats as the traced Python function called with all of them flat, with machine
+    code and without (``packed_arguments``, lists or arrays)."""
+    from contact.compiled import compile_law
+
+    def law(a, b, c, d, e, f, g, ops):
+        return (ops.sqrt(a * a + b) - c / d, ops.select(e > f, lambda: e * g, lambda: -f), a)
+
+    fn = compile_law(law, tuple("abcdefg"), returns_list=True)
+    flat = (0.3, 1.7, -2.5, 4.0, 0.9, 0.2, 3.5)
+    reference = tuple(fn(*flat))
+    arrays = (np.array(flat[1:4]), np.array(flat[4:6]))
+    monkeypatch.setenv("RAILWAY_EXUDYN_CACHE", str(tmp_path))
+    monkeypatch.setenv(NATIVE_ENV, "1")
+    compiled = native(fn, packed=(1, (3, 2)))
+    assert native_code.code_of(compiled) == "numba"
+    assert tuple(compiled(flat[0], *arrays, flat[6])) == reference
+    assert list((tmp_path / "native").glob("packed_*.py"))
+    python = native_code.packed_arguments(fn, 1, (3, 2))
+    assert tuple(python(flat[0], *arrays, flat[6])) == reference
+    assert tuple(python(flat[0], list(flat[1:4]), list(flat[4:6]), flat[6])) == reference
+    monkeypatch.setenv(NATIVE_ENV, "0")
+    kept = native(fn, packed=(1, (3, 2)))
+    assert native_code.code_of(kept) == f"python: {NATIVE_ENV}=0"
+    assert tuple(kept(flat[0], *arrays, flat[6])) == reference
