@@ -34,12 +34,14 @@ Tracks with seed 001 supports (the wheelsets roll on track windows,
 
 from __future__ import annotations
 
+import numpy as np
+
 from contact.compiled import compile_law
 from contact.wheelset import TrackFrame, forces_in_global_axes, frame_ahead
 from track.alignment_tables import (CURRENT_STATION, FRAME_SIZE, LATERAL_OFFSET,
                                      PREDICTED_STATION)
 from vehicle_models.joint_frames import joint_load, joint_state
-from vehicle_models.native_code import cached_optimise, native
+from vehicle_models.native_code import cached_optimise, native, packed_arguments
 from vehicle_models.track_ahead import track_ahead
 
 #: Names of the traced function's arguments: the connector's joint quantities, then the feed.
@@ -69,9 +71,10 @@ def connector_law(params, joint_rows: tuple, *, spin: bool, machine_code: bool =
     Returns
     -------
     callable
-        ``f(d_x, d_y, d_z, alpha, beta, v_x, ..., w_z, *feed[, spin_angle])`` -> the six
+        ``f(d_x, d_y, d_z, alpha, beta, v_x, ..., w_z, feed[, spin_angle])`` -> the six
         connector values (acting as ``-f`` on marker 1, in joint axes); ``feed`` as built by
-        :meth:`CompiledContacts.update`, 33 floats.
+        :meth:`CompiledContacts.update`, 33 floats: one float64 array (``native``'s
+        ``packed``; the same convention without machine code).
     """
     cache = params.__dict__.setdefault("_traced_laws", {})
     key = ("connector", joint_rows, spin, machine_code)
@@ -102,26 +105,28 @@ def connector_law(params, joint_rows: tuple, *, spin: bool, machine_code: bool =
     names = _JOINT_INPUTS + _FEED_INPUTS + (("spin_angle",) if spin else ())
     # Exudyn converts lists fast
     fn = compile_law(law, names, returns_list=True, optimise=cached_optimise)
-    fn = cache[key] = native(fn) if machine_code else fn
+    packed = (len(_JOINT_INPUTS), (len(_FEED_INPUTS),))
+    fn = cache[key] = (native(fn, packed=packed) if machine_code
+                       else packed_arguments(fn, *packed))
     return fn
 
 
-def joint_connector(law, feed: list, more: list | None = None, *, spin_angle=None):
+def joint_connector(law, feed, more=None, *, spin_angle=None):
     """The Exudyn connector user function that calls a traced ``law`` with the joint's
-    quantities, the fed lists ``feed`` and ``more`` (read at every call: the PreStep updates
-    them in place) and, with ``spin_angle(t, joint rotation about the axle)``, the spin
-    angle."""
-    tail = () if more is None else more
+    quantities, the fed arrays ``feed`` and ``more`` (float64, read at every call: the
+    PreStep updates them in place; passed as arrays, ``native``'s ``packed``) and, with
+    ``spin_angle(t, joint rotation about the axle)``, the spin angle."""
+    feeds = (feed,) if more is None else (feed, more)
     if spin_angle is not None:
         def contact(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity,
                     stiffness, damping, rotJ0, rotJ1, offset):
             return law(*displacement, rotation[0], rotation[1], *velocity, *angularVelocity,
-                       *feed, *tail, spin_angle(t, rotation[2]))
+                       *feeds, spin_angle(t, rotation[2]))
     else:
         def contact(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity,
                     stiffness, damping, rotJ0, rotJ1, offset):
             return law(*displacement, rotation[0], rotation[1], *velocity, *angularVelocity,
-                       *feed, *tail)
+                       *feeds)
     return contact
 
 
@@ -132,11 +137,11 @@ class CompiledContacts:
     def __init__(self, model) -> None:
         self.model = model
         self.step = model.solver.step_s
-        self.feeds: list[list[float]] = []
+        self.feeds: list[np.ndarray] = []  # float64, updated in place (joint_connector)
         self.functions: list = []  # the connector user functions, per wheelset
         self.laws: list = []  # the traced (or machine-code) laws they call, per wheelset
 
-    def _feed(self, index: int, station: float) -> list[float]:
+    def _feed(self, index: int, station: float) -> np.ndarray:
         model = self.model
         align, irr = model.alignment, model.irregularities
         origin, tangent, lateral, normal = align.frame(station)
@@ -154,7 +159,7 @@ class CompiledContacts:
         law = connector_law(params, model._g, spin=spin,
                             machine_code=model.solver.machine_code)
         self.laws.append(law)
-        self.feeds.append([0.0] * len(_FEED_INPUTS))
+        self.feeds.append(np.zeros(len(_FEED_INPUTS)))
         self._feed(index, model.state.stations[index])
         contact = joint_connector(law, self.feeds[index],
                                   spin_angle=model.contact_spin_angle if spin else None)

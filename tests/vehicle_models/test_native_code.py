@@ -46,7 +46,7 @@ def test_machine_code_connector_matches_the_python_function(monkeypatch, tmp_pat
     assert not isinstance(python_law, numba.core.registry.CPUDispatcher)
     assert np.abs(reference).max() > 1.0e4
     assert np.abs(values - reference).max() <= 1.0e-12 * np.abs(reference).max()
-    assert list((tmp_path / "native").glob("traced_*.py"))  # the source is cached on disk
+    assert list((tmp_path / "native").glob("packed_*.py"))  # the source is cached on disk
 
 
 def test_switched_off_or_without_source_the_python_function_is_kept(monkeypatch):

@@ -36,7 +36,8 @@ from contact.wheelset import TrackFrame, frame_ahead
 from vehicle_models.compiled_contact import (_FEED_INPUTS, _JOINT_INPUTS, CompiledContacts,
                                              joint_connector)
 from vehicle_models.joint_frames import joint_load, joint_state
-from vehicle_models.native_code import cached_optimise, native, native_module
+from vehicle_models.native_code import (cached_optimise, native, native_module,
+                                         packed_arguments)
 from vehicle_models.recording import (SIDES, _frames_along, _rotations, dot3,
                                       outer_rail_values)
 
@@ -59,9 +60,11 @@ def _unpack_frame(f):
 def profile_connector_law(params, joint_rows: tuple, *, spin: bool = False,
                           machine_code: bool = True):
     """The traced connector function of one wheelset's profile contact (cached on
-    ``params``): ``f(joint quantities (11), track feed (33), profile feed[, spin_angle])`` ->
-    6 values (``spin``: the last argument is the spin angle for the imbalance force;
-    ``machine_code``: compiled by :func:`vehicle_models.native_code.native`)."""
+    ``params``): ``f(joint quantities (11), track feed, profile feed[, spin_angle])`` -> 6
+    values, the track feed (33 floats) and the profile feed (``2 WHEEL_FEED_SIZE``) as two
+    float64 arrays (``native``'s ``packed``; ``spin``: the last argument is the spin angle for
+    the imbalance force; ``machine_code``: compiled by
+    :func:`vehicle_models.native_code.native`)."""
     cache = params.__dict__.setdefault("_traced_laws", {})
     key = ("profile_connector", joint_rows, spin, machine_code)
     fn = cache.get(key)
@@ -86,7 +89,9 @@ def profile_connector_law(params, joint_rows: tuple, *, spin: bool = False,
     law.__name__ = "profile_contact_connector"
     names = _JOINT_INPUTS + _FEED_INPUTS + _PROFILE_INPUTS + (("spin_angle",) if spin else ())
     fn = compile_law(law, names, returns_list=True, optimise=cached_optimise)
-    fn = cache[key] = native(fn) if machine_code else fn
+    packed = (len(_JOINT_INPUTS), (n_track, len(_PROFILE_INPUTS)))
+    fn = cache[key] = (native(fn, packed=packed) if machine_code
+                       else packed_arguments(fn, *packed))
     return fn
 
 
@@ -114,10 +119,10 @@ class ProfileContactKind(CompiledContacts):
         self.profile = ProfileContact(table, params)
         #: height of a wheelset centre above the rail tops, rigid and centred [m]
         self.rest_height = self.profile.rigid_height(0.0)
-        self.profile_feeds: list[list[float]] = []
+        self.profile_feeds: list[np.ndarray] = []  # float64, updated in place
 
     def _profile_feed(self, index: int, station: float, position) -> None:
-        feed = self.feeds[index]
+        feed = self.feeds[index].tolist()
         origin, lateral = feed[0:3], feed[6:9]
         y = sum((position[k] - origin[k]) * lateral[k] for k in range(3))
         self.profile_feeds[index][:] = self.profile.feed(y - feed[21], y - feed[23])
@@ -129,8 +134,8 @@ class ProfileContactKind(CompiledContacts):
         law = profile_connector_law(model.contact, model._g, spin=spin,
                                     machine_code=model.solver.machine_code)
         self.laws.append(law)
-        self.feeds.append([0.0] * len(_FEED_INPUTS))
-        self.profile_feeds.append([0.0] * (2 * WHEEL_FEED_SIZE))
+        self.feeds.append(np.zeros(len(_FEED_INPUTS)))
+        self.profile_feeds.append(np.zeros(2 * WHEEL_FEED_SIZE))
         station = model.state.stations[index]
         self._feed(index, station)
         origin = model.alignment.frame(station)[0]
@@ -149,6 +154,7 @@ class ProfileContactKind(CompiledContacts):
         h = self.step
         shifts = []
         for feed, p, v in zip(self.feeds, positions, velocities):
+            feed = feed.tolist()  # floats, not numpy's (several times slower)
             origin, lateral = feed[0:3], feed[6:9]
             y = ((p[0] + h * v[0] - origin[0]) * lateral[0]
                  + (p[1] + h * v[1] - origin[1]) * lateral[1]
