@@ -373,6 +373,9 @@ class VehicleModel:
         self._ground_rotation = ground_rot
         self._g = tuple(float(v) for v in ground_rot.flatten())  # row-major, for user functions
 
+        # the wheelsets' stations first: slots 0 .. n - 1 are the contacts', the tangential
+        # elements (couplers, speed driver) append theirs
+        self.state.stations = [self.initial_station + x for x in self.layout.wheelset_x]
         explicit = self.contact.explicit_spin_inertia is not None
         for name, x, extra in zip(self.wheelset_names, self.layout.wheelset_x, under):
             self._add_body(name, ws["mass"], ws["inertia"], x, rest - contact_sink - extra,
@@ -667,7 +670,6 @@ class VehicleModel:
                             user_function=self._guide_function(k_y, k_yaw))
 
     def _build_contacts(self) -> None:
-        self.state.stations = [self.initial_station + x for x in self.layout.wheelset_x]
         if self.windows is not None:  # seed 001 track masses: each wheelset on its window
             self.windows.build()
             return
