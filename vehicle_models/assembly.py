@@ -48,6 +48,7 @@ from vehicle_models.element_functions import (FEED_SIZE, TangentialFeed, axlebox
                                               secondary_lateral_law, tangential_law)
 from vehicle_models.symbolic_functions import ESYM_OPS, PackedValues, record_connector
 from vehicle_models.tilt_control import TiltController
+from vehicle_models.track_ahead import track_ahead
 from vehicle_models.track_windows import TrackWindows
 from vehicle_models.wheel_rail import (TrackLocator, contact_parameters,
                                       track_support_parameters)
@@ -221,8 +222,7 @@ class VehicleModel:
         self.body_frames: dict[int, np.ndarray] = {}
         self.tilt_controller = None
         self._keep_alive: list = []
-        self.tangential_feed = TangentialFeed(self.alignment, solver.step_s,
-                                              machine_code=solver.machine_code)
+        self.tangential_feed = TangentialFeed(self.alignment)
         #: Exudyn's recordings of the symbolic element functions, in the order built (kept
         #: alive with the model; ``symbolic_functions.evaluate_recorded`` evaluates them).
         self.element_recordings: list[dict] = []
@@ -410,6 +410,7 @@ class VehicleModel:
         # systems with more than 99 ODE2 coordinates, e.g. 4 bogies of 3 wheelsets: issue 14)
         reference = mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Reference)
         self._position_references = [reference[i:i + 3].tolist() for i in self._position_indices]
+        self.tangential_feed.locate(mbs, reference)
 
     def _stage(self, section: str) -> tuple[dict, tuple, tuple]:
         """A suspension section with its stiffness and damping triples; it must carry load."""
@@ -564,18 +565,22 @@ class VehicleModel:
             return function
         return law(FLOAT)
 
-    def _tangential_force_function(self, index: int, magnitude, marker: int):
+    def _tangential_force_function(self, index: int, magnitude, marker: int, *,
+                                   node: int | None = None):
         """Connector user function of a force along the track tangent at the marker's station.
 
         ``magnitude(t, s, speed_along)`` [N] gets the time, the station of the point and its
         velocity along the tangent (arithmetic only, so that it can be recorded); the station
         is remembered in ``state.stations[index]``. Symbolic element functions get the track
         from :class:`~vehicle_models.element_functions.TangentialFeed`; the Python function
-        below projects the point exactly at every call.
+        below projects the point exactly at every call. ``node``: the node of the marker's
+        body when the marker is at the body's reference point (the feed then reads the point
+        from the PreStep's ODE2 coordinates,
+        :meth:`~vehicle_models.element_functions.TangentialFeed.locate`).
         """
         if self.solver.element_functions == "symbolic" and ESYM_OPS is not None:
             fed = PackedValues(f"tangential{index}_", FEED_SIZE)
-            self.tangential_feed.add(marker, index, fed, self.state.stations[index])
+            self.tangential_feed.add(marker, index, fed, self.state.stations[index], node=node)
             return self._element_function(
                 lambda ops: tangential_law(self._g, magnitude, fed, ops))
         alignment = self.alignment
@@ -687,7 +692,8 @@ class VehicleModel:
         self.state.stations.append(self.initial_station)
         self._connector(self.ground_contact_marker, m1,
                         user_function=self._speed_function(len(self.state.stations) - 1,
-                                                           stiffness, damping, m1))
+                                                           stiffness, damping, m1,
+                                                           node=self.nodes[driven]))
 
     def _build_sensors(self) -> None:
         kinds = {
@@ -764,16 +770,25 @@ class VehicleModel:
 
         return guide
 
-    def _speed_function(self, index: int, stiffness: float, damping: float, marker: int):
+    def _speed_function(self, index: int, stiffness: float, damping: float, marker: int, *,
+                        node: int | None = None):
+        """The speed driver's connector user function (``node``: as
+        :meth:`_tangential_force_function`)."""
         s0 = self.initial_station
         speed = self.speed
 
         def driver(t: float, s: float, speed_along: float) -> float:
             return -stiffness * (s - s0 - speed * t) - damping * (speed_along - speed)
 
-        return self._tangential_force_function(index, driver, marker)
+        return self._tangential_force_function(index, driver, marker, node=node)
 
     def _pre_step(self, mbs, t: float) -> bool:
+        """Exudyn's PreStep function: the steering and tilt set points, then from one read
+        of the ODE2 coordinates (and, for fed functions, their rates) the wheelsets' and the
+        tangential elements' points, the track ahead of them all in one
+        :meth:`~vehicle_models.track_ahead.TrackAhead.grouped_rows` call fed to the contacts
+        (:mod:`vehicle_models.contact_kinds`) and the tangential elements, and the
+        divergence and derailment checks (False stops the run)."""
         state = self.state
         if self.steering_links:
             self._update_steering(t)
@@ -784,8 +799,6 @@ class VehicleModel:
         if self.solver.progress and t >= state.next_progress:
             print(f"\r  simulated {t:7.2f} s", end="", file=sys.stderr, flush=True)
             state.next_progress = t + 1.0
-        if self.tangential_feed.elements:
-            self.tangential_feed.update(mbs, state.stations)
         # all wheelset centres from one read of the coordinates (each GetNodeOutput allocates
         # an array, and Exudyn warns of allocations in every step from 10 per step on)
         current = mbs.systemData.GetODE2Coordinates()
@@ -798,11 +811,29 @@ class VehicleModel:
                 state.status, state.stop_time, state.cause = "diverged", t, f"{name}: not finite"
                 return False
             positions.append(p)
-        offsets = None
-        if self.contact_kind.fed:  # the track under each wheelset (and its axes) for this step
+        kind, tangential = self.contact_kind, self.tangential_feed
+        fed = kind.fed
+        rates = velocities = points = None
+        if fed or tangential.elements:
             rates = mbs.systemData.GetODE2Coordinates_t()
+        if tangential.elements:  # None: not finite (the wheelsets' check reports it)
+            points = tangential.points(mbs, current, rates)
+        # the track ahead of the wheelsets (compiled contacts) and of the tangential elements
+        # in one call
+        groups = []
+        if fed:
             velocities = [rates[i:i + 3].tolist() for i in self._position_indices]
-            offsets = self.contact_kind.update(positions, velocities)
+            if kind.ahead:
+                groups.append(([[*p, *v] for p, v in zip(positions, velocities)],
+                               state.stations[:len(positions)]))
+        if points:
+            groups.append((points, tangential.guesses(state.stations)))
+        rows = track_ahead(self).grouped_rows(groups) if groups else []
+        if points:
+            tangential.feed(rows[-1], state.stations)
+        offsets = None
+        if fed:  # the track under each wheelset (and its axes) for this step
+            offsets = kind.update(positions, velocities, rows=rows[0] if kind.ahead else None)
         if offsets is None:  # lateral offsets at the current stations
             offsets = []
             for index, p in enumerate(positions):

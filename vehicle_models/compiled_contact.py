@@ -129,6 +129,10 @@ class CompiledContacts:
     """The compiled contact functions of one :class:`~vehicle_models.assembly.VehicleModel`
     and the PreStep feed of their track (see the module docstring)."""
 
+    #: :meth:`update` takes the wheelsets' :class:`~vehicle_models.track_ahead.TrackAhead`
+    #: rows (see :mod:`vehicle_models.contact_kinds`)
+    ahead = True
+
     def __init__(self, model) -> None:
         self.model = model
         self.step = model.solver.step_s
@@ -172,11 +176,14 @@ class CompiledContacts:
             feed[FRAME_SIZE:] = (*irr.at(station), *irr.slopes(station),
                                  *irr.curvatures(station))
 
-    def update(self, positions: list, velocities: list) -> list:
+    def update(self, positions: list, velocities: list, *, rows: list | None = None) -> list:
         """PreStep: feed every wheelset's function at the station of its position predicted at
         the end of the step, from the wheelsets' positions and velocities [m, m/s] at its start
         (lists of 3 floats, in the order of ``model.wheelset_names``); returns the wheelsets'
-        lateral offsets from the centreline [m] at their current stations.
+        lateral offsets from the centreline [m] at their current stations. ``rows``: the
+        wheelsets' :class:`~vehicle_models.track_ahead.TrackAhead` rows of this step (points
+        ``[*position, *velocity]`` from their ``model.state.stations``), when the PreStep
+        computed them with other points' (None: computed here).
 
         Also keeps ``model.state.stations`` (the current stations, the guesses of the next
         projection and the stations of the PreStep's derailment check): the fed one less the
@@ -185,12 +192,13 @@ class CompiledContacts:
         that station of the last step plus two steps' travel (the position is a step ahead of
         it, the prediction two): 1.75 instead of 2.33 evaluations of the alignment per
         projection, measured on the reference case. All wheelsets in one call of
-        :meth:`vehicle_models.track_ahead.TrackAhead.rows`.
+        :meth:`vehicle_models.track_ahead.TrackAhead.rows` (with the tangential elements', by
+        the PreStep).
         """
         stations = self.model.state.stations
-        n = len(positions)
-        rows = track_ahead(self.model).rows(
-            [[*p, *v] for p, v in zip(positions, velocities)], stations[:n])
+        if rows is None:
+            rows = track_ahead(self.model).rows(
+                [[*p, *v] for p, v in zip(positions, velocities)], stations[:len(positions)])
         offsets = []
         for index, row in enumerate(rows):
             self._feed_row(index, row)

@@ -30,7 +30,6 @@ from track.alignment_tables import CURRENT_STATION, PREDICTED_STATION
 from vehicle_models.joint_frames import joint_load, rotate
 from vehicle_models.suspension_laws import (bump_stop_force, dry_friction_force,
                                             linear_stop_force, preload_force)
-from vehicle_models.track_ahead import TrackAhead
 
 
 def secondary_lateral_law(sec: dict, ops=FLOAT):
@@ -97,22 +96,41 @@ def tangential_law(joint_rows: tuple, magnitude, fed, ops=FLOAT):
 
 class TangentialFeed:
     """PreStep feed of the :func:`tangential_law` functions of one model: for each element the
-    track at the station of its marker's position predicted at the end of the step (all
-    elements in one :meth:`vehicle_models.track_ahead.TrackAhead.rows` call; ``machine_code``
-    as ``SolverSettings.machine_code``)."""
+    track at the station of its marker's position predicted at the end of the step.
 
-    def __init__(self, alignment, step: float, *, machine_code: bool = True) -> None:
+    The PreStep function asks :meth:`points` for the elements' points, gets their track rows
+    with the wheelsets' in one call
+    (:meth:`vehicle_models.track_ahead.TrackAhead.grouped_rows`) and hands them to
+    :meth:`feed`. A marker at its body's reference point (the speed driver) is read from
+    the ODE2 coordinates the PreStep reads anyway (:meth:`locate`); an offset one (the
+    couplers) by ``GetMarkerOutput`` (two allocating reads).
+    """
+
+    def __init__(self, alignment) -> None:
         self.alignment = alignment
-        self.step = step
-        self.machine_code = machine_code
         self.elements: list[tuple[int, int, object]] = []  # (marker, station index, fed)
-        self._ahead = None
+        #: per element: its body's node (None: marker offset from the body's reference
+        #: point), and after :meth:`locate` the node's ODE2 index and reference position
+        self._nodes: list[int | None] = []
+        self._located: list[tuple[int, list] | None] = []
 
-    def add(self, marker: int, index: int, fed, station: float) -> None:
+    def add(self, marker: int, index: int, fed, station: float, *,
+            node: int | None = None) -> None:
         """Register ``fed`` (with ``SetVector``) for ``marker``, fed now at ``station`` [m];
-        ``index`` is the element's slot in ``state.stations``."""
+        ``index`` is the element's slot in ``state.stations``; ``node``: the node of the
+        marker's body when the marker is at the body's reference point (localPosition 0)."""
         self.elements.append((marker, index, fed))
+        self._nodes.append(node)
+        self._located.append(None)
         fed.SetVector(self.values(station))
+
+    def locate(self, mbs, reference) -> None:
+        """After ``mbs.Assemble()``: the ODE2 index and reference position (from
+        ``reference``, the ODE2 reference coordinates) of the nodes given to :meth:`add`."""
+        for k, node in enumerate(self._nodes):
+            if node is not None:
+                i = mbs.GetNodeODE2Index(node)
+                self._located[k] = (i, reference[i:i + 3].tolist())
 
     def values(self, station: float) -> list[float]:
         """The fed values at ``station`` [m] (see :data:`FEED_SIZE`)."""
@@ -120,22 +138,42 @@ class TangentialFeed:
         rate = self.alignment.frame_rates(station)[0]
         return [x, y, tx, ty, station, rate[0], rate[1]]
 
-    def update(self, mbs, stations: list) -> None:
-        """Feed every element from the state at the start of the step; keeps ``stations``
-        (the current station of each marker, one projection per element and step) up to
-        date: the station of the position predicted at the end of the step is fed, the
-        current one is that less the step's travel along the tangent (as
-        :meth:`vehicle_models.compiled_contact.CompiledContacts.update`)."""
-        if self._ahead is None:
-            self._ahead = TrackAhead(self.alignment, self.step, machine_code=self.machine_code)
+    def points(self, mbs, coordinates, rates) -> list | None:
+        """Each element's marker position and velocity ``[x, y, z, v_x, v_y, v_z]`` [m, m/s]
+        at the start of the step: from the ODE2 ``coordinates`` and their ``rates`` (arrays
+        as read by the PreStep) for a located marker at its body's reference point (node
+        coordinates plus reference position, the coordinates' rates: the same floats
+        ``GetMarkerOutput`` gives), else from ``GetMarkerOutput``; None if a position is not
+        finite (the PreStep function reports the divergence)."""
         pos_t, vel_t = exu.OutputVariableType.Position, exu.OutputVariableType.Velocity
         points = []
-        for marker, _, _ in self.elements:
-            p = mbs.GetMarkerOutput(marker, pos_t).tolist()
-            if not all(math.isfinite(c) for c in p):
-                return  # the PreStep function reports the divergence
-            points.append(p + mbs.GetMarkerOutput(marker, vel_t).tolist())
-        rows = self._ahead.rows(points, [stations[index] for _, index, _ in self.elements])
+        for (marker, _, _), located in zip(self.elements, self._located):
+            if located is None:
+                p = mbs.GetMarkerOutput(marker, pos_t).tolist()
+            else:
+                i, ref = located
+                q = coordinates[i:i + 3].tolist()
+                p = [q[0] + ref[0], q[1] + ref[1], q[2] + ref[2]]
+            if not math.isfinite(p[0] + p[1] + p[2]):  # a nan or inf stays in the sum
+                return None
+            if located is None:
+                p += mbs.GetMarkerOutput(marker, vel_t).tolist()
+            else:
+                p += rates[i:i + 3].tolist()
+            points.append(p)
+        return points
+
+    def guesses(self, stations: list) -> list[float]:
+        """The elements' current stations [m] in ``stations`` (``state.stations``), the
+        guesses of their projections."""
+        return [stations[index] for _, index, _ in self.elements]
+
+    def feed(self, rows: list, stations: list) -> None:
+        """Feed every element from its :class:`~vehicle_models.track_ahead.TrackAhead` row
+        (of its :meth:`points`): the station of the position predicted at the end of the step
+        is fed; ``stations`` (``state.stations``) gets the current one, that less the step's
+        travel along the tangent (as :meth:`vehicle_models.compiled_contact.CompiledContacts.
+        update`)."""
         for (_, index, fed), row in zip(self.elements, rows):
             stations[index] = row[CURRENT_STATION]
             fed.SetVector([row[0], row[1], row[3], row[4], row[PREDICTED_STATION],

@@ -4,7 +4,8 @@ The compiled contact connectors (:mod:`vehicle_models.compiled_contact`, the pro
 and the tangential forces (:class:`vehicle_models.element_functions.TangentialFeed`) get the
 track frame at the station of their point's position predicted at the end of the step, fed
 once per step. :class:`TrackAhead` evaluates it for all those points in one call of
-:func:`track.alignment_tables.predicted_frames`: as machine code
+:func:`track.alignment_tables.predicted_frames` (the PreStep's
+:meth:`TrackAhead.grouped_rows`: the wheelsets and the tangential elements): as machine code
 (:func:`vehicle_models.native_code.native_module`, ``SolverSettings.machine_code``, the
 default) or the same function in Python. On the reference case (4 wheelsets and the speed
 driver, 5 ms steps) this replaced about 19 evaluations of the alignment per step in Python
@@ -80,6 +81,19 @@ class TrackAhead:
                     f"Alignment.project did not converge for point ({point[0]}, {point[1]}) "
                     f"from station {station}")
         return rows
+
+    def grouped_rows(self, groups: list) -> list:
+        """:meth:`rows` of several groups ``(points, stations)`` in one call (the PreStep:
+        the wheelsets and the tangential elements): per group the list of its rows, the same
+        floats as one call per group (:func:`track.alignment_tables.predicted_frames` treats
+        each point on its own)."""
+        points, stations, ends = [], [], []
+        for group_points, group_stations in groups:
+            points += group_points
+            stations += group_stations
+            ends.append(len(points))
+        rows = self.rows(points, stations) if points else []
+        return [rows[start:end] for start, end in zip([0, *ends[:-1]], ends)]
 
 
 def track_ahead(model) -> TrackAhead:

@@ -97,3 +97,29 @@ def test_speed_driver_symbolic_matches_exact_projection():
     recorded = evaluate_recorded(symbolic.element_recordings[-1], t, d, ZERO, vj, ZERO)
     assert abs(reference[0]) + abs(reference[1]) > 1.0e4
     assert recorded == pytest.approx(list(reference), rel=1e-6, abs=1e-6)
+
+
+def test_feed_points_from_the_coordinates_are_the_marker_outputs():
+    """The PreStep reads the speed driver's point (a marker at the car body's reference
+    point) from the ODE2 coordinates and their rates (``TangentialFeed.points``); reference:
+    Exudyn's own ``GetMarkerOutput`` of the marker, equal bit for bit, 0.1 s into a run in
+    the R = 350 m curve (the body displaced, moving). The couplers' offset markers read
+    ``GetMarkerOutput`` themselves."""
+    veh, trk = resolve_case("uz_highspeed_2axle", "curve_R350_h150")
+    veh = {**veh, "coupler": {**(veh.get("coupler") or {}), "force": 1.0e5, "height": 1.0,
+                              "end_distance": 12.0}}
+    model = VehicleModel(veh, trk, speed=100.0 / 3.6, solver=SolverSettings(),
+                         initial_station=150.0)
+    feed = model.tangential_feed
+    assert len(feed.elements) == 3  # two couplers, the speed driver
+    model.solve(0.1)
+    assert model.state.status == "ok"
+    data = model.mbs.systemData
+    points = feed.points(model.mbs, data.GetODE2Coordinates(), data.GetODE2Coordinates_t())
+    pos_t, vel_t = exu.OutputVariableType.Position, exu.OutputVariableType.Velocity
+    for (marker, _, _), point in zip(feed.elements, points):
+        expected = (model.mbs.GetMarkerOutput(marker, pos_t).tolist()
+                    + model.mbs.GetMarkerOutput(marker, vel_t).tolist())
+        assert point == expected
+    assert feed._located[-1] is not None and all(feed._located[k] is None for k in (0, 1))
+    assert min(abs(c) for c in points[-1][0:2] + points[-1][3:5]) > 1.0e-3

@@ -69,3 +69,25 @@ def test_a_projection_that_does_not_converge_raises():
     ahead = TrackAhead(alignment, 0.0, machine_code=False)
     with pytest.raises(RuntimeError, match="did not converge"):
         ahead.rows([[x, y, 0.0, 0.0, 0.0, 0.0]], [guess])
+
+
+@pytest.mark.parametrize("machine_code", [False, True])
+def test_grouped_rows_are_the_rows_of_one_call_per_group(monkeypatch, tmp_path, machine_code):
+    """``grouped_rows`` (the PreStep's one call for the wheelsets and the tangential
+    elements): per group exactly the rows of a separate ``rows`` call (each point is
+    evaluated on its own), an empty group included."""
+    monkeypatch.setenv("RAILWAY_EXUDYN_CACHE", str(tmp_path))
+    monkeypatch.setenv(NATIVE_ENV, "1")
+    if machine_code:
+        pytest.importorskip("numba")
+    _, track = resolve_case("uz_highspeed_2axle", "curve_R350_h150")
+    alignment = Alignment(track["alignment"], track["rail_centre_distance"])
+    ahead = TrackAhead(alignment, STEP, machine_code=machine_code)
+    points, stations = _points(alignment)
+    groups = [(points[:3], stations[:3]), ([], []), (points[3:], stations[3:])]
+    grouped = ahead.grouped_rows(groups)
+    assert [len(rows) for rows in grouped] == [3, 0, 1]
+    for (group_points, group_stations), rows in zip(groups, grouped):
+        if group_points:
+            assert rows == ahead.rows(group_points, group_stations)
+    assert ahead.grouped_rows([]) == []

@@ -5,8 +5,14 @@ contact and then only calls, on the object it gets:
 
 - ``connector(index)``: the Exudyn connector user function of wheelset ``index``'s contact
   with the rails (called while the model is built);
-- ``update(positions, velocities)``: the PreStep feed, with the wheelsets' centres and their
-  velocities at the start of the step [m, m/s] (lists of 3 floats, wheelsets in order);
+- ``fed``: whether the PreStep calls ``update`` (the connectors have a per-step feed);
+- ``update(positions, velocities, *, rows=None)``: the PreStep feed, with the wheelsets'
+  centres and their velocities at the start of the step [m, m/s] (lists of 3 floats,
+  wheelsets in order); returns their lateral offsets [m] or None;
+- ``ahead``: whether ``update`` takes ``rows``, the wheelsets' track rows of this step
+  (:meth:`vehicle_models.track_ahead.TrackAhead.rows` of the points ``[*position,
+  *velocity]`` from ``state.stations``), which the PreStep then computes in one call with
+  the tangential elements' (else ``update`` computes them or needs none);
 - ``wheelset_columns(name, out)``: the per-wheelset time series of the solved model (adds
   ``{name}.*`` columns to ``out``, :mod:`vehicle_models.recording`);
 - ``rest_height``: the height [m] of a wheelset centre above the rail tops in the rigid,
@@ -14,8 +20,8 @@ contact and then only calls, on the object it gets:
 
 Kinds: ``conical`` (:mod:`.conical`, the conical law of :mod:`contact.wheelset`) and
 ``profile`` (:mod:`.profile`, real wheel and rail profiles through a contact table,
-:mod:`contact.profile_wheelset`). A further kind is a further module with these four members
-and a line in :func:`contact_kind`.
+:mod:`contact.profile_wheelset`). A further kind is a further module with these members and
+a line in :func:`contact_kind`.
 """
 
 from __future__ import annotations

@@ -73,16 +73,26 @@ class ConicalContactKind:
 
         return contact
 
-    def update(self, positions: list, velocities: list) -> list | None:
+    def update(self, positions: list, velocities: list, *,
+               rows: list | None = None) -> list | None:
         """PreStep: the compiled or symbolic functions' track for this step; returns the
-        wheelsets' lateral offsets [m] the compiled feed computes on the way, else None."""
+        wheelsets' lateral offsets [m] the compiled feed computes on the way, else None.
+        ``rows``: the compiled feed's track rows when the PreStep computed them
+        (:meth:`vehicle_models.compiled_contact.CompiledContacts.update`)."""
         model = self.model
         offsets = None
-        for feeder in (model.__dict__.get("compiled_contacts"),
-                       model.__dict__.get("symbolic_contacts")):
-            if feeder is not None:
-                offsets = feeder.update(positions, velocities)
+        compiled = model.__dict__.get("compiled_contacts")
+        if compiled is not None:
+            offsets = compiled.update(positions, velocities, rows=rows)
+        symbolic = model.__dict__.get("symbolic_contacts")
+        if symbolic is not None:
+            offsets = symbolic.update(positions, velocities)
         return offsets
+
+    @property
+    def ahead(self) -> bool:
+        """Whether :meth:`update` takes the wheelsets' track rows (compiled connectors)."""
+        return self.model.__dict__.get("compiled_contacts") is not None
 
     @property
     def fed(self) -> bool:

@@ -116,11 +116,15 @@ class ProfileContactKind(CompiledContacts):
         self.rest_height = self.profile.rigid_height(0.0)
         self.profile_feeds: list[list[float]] = []
 
-    def _profile_feed(self, index: int, station: float, position) -> None:
+    def _shifts(self, index: int, position) -> list[float]:
+        """The lateral shifts ``[left, right]`` [m] of wheelset ``index``'s wheels relative
+        to their rails at ``position`` [m]: its offset along the fed frame's lateral axis less
+        each rail's lateral irregularity (the table's argument)."""
         feed = self.feeds[index]
         origin, lateral = feed[0:3], feed[6:9]
-        y = sum((position[k] - origin[k]) * lateral[k] for k in range(3))
-        self.profile_feeds[index][:] = self.profile.feed(y - feed[21], y - feed[23])
+        y = ((position[0] - origin[0]) * lateral[0] + (position[1] - origin[1]) * lateral[1]
+             + (position[2] - origin[2]) * lateral[2])
+        return [y - feed[21], y - feed[23]]
 
     def connector(self, index: int):
         """The compiled connector user function of wheelset ``index``."""
@@ -133,27 +137,22 @@ class ProfileContactKind(CompiledContacts):
         self.profile_feeds.append([0.0] * (2 * WHEEL_FEED_SIZE))
         station = model.state.stations[index]
         self._feed(index, station)
-        origin = model.alignment.frame(station)[0]
-        lateral = model.alignment.frame(station)[2]
+        origin, _, lateral, _ = model.alignment.frame(station)
         start = [origin[k] + model.initial_lateral * lateral[k] for k in range(3)]
-        self._profile_feed(index, station, start)
+        self.profile_feeds[index][:] = self.profile.feed(*self._shifts(index, start))
         contact = joint_connector(law, self.feeds[index], self.profile_feeds[index],
                                   spin_angle=model.contact_spin_angle if spin else None)
         self.functions.append(contact)
         return contact
 
-    def update(self, positions: list, velocities: list) -> list:
+    def update(self, positions: list, velocities: list, *, rows: list | None = None) -> list:
         """PreStep: track frame and table at the predicted end-of-step position; returns the
-        wheelsets' lateral offsets [m] (:meth:`CompiledContacts.update`)."""
-        offsets = super().update(positions, velocities)
+        wheelsets' lateral offsets [m] (:meth:`CompiledContacts.update`, ``rows`` as
+        there)."""
+        offsets = super().update(positions, velocities, rows=rows)
         h = self.step
-        shifts = []
-        for feed, p, v in zip(self.feeds, positions, velocities):
-            origin, lateral = feed[0:3], feed[6:9]
-            y = ((p[0] + h * v[0] - origin[0]) * lateral[0]
-                 + (p[1] + h * v[1] - origin[1]) * lateral[1]
-                 + (p[2] + h * v[2] - origin[2]) * lateral[2])
-            shifts.append([y - feed[21], y - feed[23]])
+        shifts = [self._shifts(index, [p[0] + h * v[0], p[1] + h * v[1], p[2] + h * v[2]])
+                  for index, (p, v) in enumerate(zip(positions, velocities))]
         for fed, row in zip(self.profile_feeds, self._wheelset_feeds(shifts)):
             fed[:] = row
         return offsets
