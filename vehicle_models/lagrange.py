@@ -74,6 +74,7 @@ References
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
@@ -1359,8 +1360,15 @@ class LagrangeModel:
 
         if t_eval is None:
             t_eval = np.linspace(0.0, duration, int(round(duration / 0.01)) + 1)
-        sol = integrate.solve_ivp(rhs, (0.0, duration), x0, method=method, t_eval=t_eval,
-                                  rtol=rtol, atol=atol, max_step=max_step)
+        with warnings.catch_warnings():
+            # Radau's two-step size predictor divides by the step before's values; when one
+            # is zero numpy warns, the multiplier becomes inf and its min(1, .) gives the
+            # one-step predictor: scipy's arithmetic, not the model's (whose warnings still
+            # show)
+            warnings.filterwarnings("ignore", "divide by zero", RuntimeWarning,
+                                    module=r"scipy\.integrate\._ivp\.radau")
+            sol = integrate.solve_ivp(rhs, (0.0, duration), x0, method=method, t_eval=t_eval,
+                                      rtol=rtol, atol=atol, max_step=max_step)
         q = sol.y[:n].T
         if full_output:
             return sol.t, q, {"solver": sol, "spin_perturbation": sol.y[2 * n:].T,
