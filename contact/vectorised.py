@@ -23,9 +23,11 @@ only what does not carry over from floats to arrays:
 
 Values: the arithmetic (``+ - * /``, ``sqrt``, comparisons) is IEEE-exact in both, so most
 columns are the row-by-row floats bit for bit; numpy's ``sin``, ``cos``, ``exp`` and ``hypot``
-may round the last bit differently from :mod:`math` (measured: at most 4e-16 relative on the
-reference case, ``tests/contact/test_vectorised.py``). The result depends on the inputs only,
-not on the block size (each row is computed alone) nor on what ran before.
+may round the last bit differently from :mod:`math` (measured on a 12 s run of the reference
+case: 117 of its 138 columns bit for bit, the others within 1.5e-15 of the column's largest
+value; ``tests/contact/test_vectorised.py``, ``tests/vehicle_models/test_recording.py``). The
+result depends on the inputs only, not on the block size (each row is computed alone) nor on
+what ran before.
 """
 
 from __future__ import annotations

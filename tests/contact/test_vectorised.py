@@ -45,7 +45,7 @@ def test_rows_equal_the_function_called_per_row():
     assert np.isfinite(values).all()  # the branches not chosen leave no NaN behind
     scale = np.abs(reference).max(axis=0)
     assert (np.abs(values - reference) <= 1.0e-15 * scale).all()
-    # the IEEE-exact operations: bit for bit (hypot, sqrt branch, min/max, abs, constant)
+    # the IEEE-exact operations: bit for bit (the sqrt branch, min/max, abs, the constant)
     for column in (1, 2, 6, 8):
         assert np.array_equal(values[:, column], reference[:, column])
     assert np.all(values[:, 8] == 2.0)  # a constant output fills every row
