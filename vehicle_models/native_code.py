@@ -98,7 +98,8 @@ def native(fn, *, packed: tuple[int, tuple[int, ...]] | None = None):
     """``fn`` (a traced function with its ``source``, returning a list) as machine code.
 
     Returns a callable with the same arguments returning the same floats (a tuple instead of
-    a list), or ``fn`` itself when numba is missing, switched off (:data:`NATIVE_ENV`) or fails.
+    a list), or ``fn`` itself (with ``packed``: :func:`packed_arguments` of it) when numba is
+    missing, switched off (:data:`NATIVE_ENV`) or fails.
 
     ``packed = (start, sizes)``: the returned callable takes the ``sum(sizes)`` arguments from
     ``start`` on as ``len(sizes)`` float64 arrays of those sizes instead (the other arguments
