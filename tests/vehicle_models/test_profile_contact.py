@@ -44,7 +44,7 @@ def test_compiled_profile_connector_matches_the_float_law(straight, lateral, yaw
     args = _state(model, station, lateral, 5.0e-4, yaw, 0.0005, lateral_speed, 0.002)
     p, v, axle, omega = model._state_from_joint(*args)
     kind._feed(0, station)
-    kind._profile_feed(0, None, p)
+    kind.profile_feeds[0][:] = kind.profile.feed(*kind._shifts(0, p))
     value = np.array(kind.functions[0](model.mbs, 0.0, 0, *args, None, None, None, None,
                                        None))
     out, _ = kind.details_at(p, v, axle, omega, model.locator.frame(station))
