@@ -173,14 +173,13 @@ def row_function(fn: Callable) -> Callable[[np.ndarray], np.ndarray]:
         inputs = np.asarray(inputs, dtype=float).reshape(-1, count)
         blocks = []
         with np.errstate(all="ignore"):  # the branches not chosen (module docstring)
-            for start in range(0, len(inputs), BLOCK_ROWS):
+            # no rows: one empty block, (0, values) from the function itself
+            for start in range(0, max(len(inputs), 1), BLOCK_ROWS):
                 columns = np.ascontiguousarray(inputs[start:start + BLOCK_ROWS].T)
                 values = vectorised(*columns)
                 blocks.append(np.column_stack(
                     [np.broadcast_to(np.asarray(v, dtype=float), (columns.shape[1],))
                      for v in values]))
-        if not blocks:
-            return np.empty((0, len(_outputs(source))))
         return np.concatenate(blocks)
 
     rows.function = fn
@@ -194,13 +193,6 @@ def _vectorised(source: str, name: str) -> Callable:
     namespace = {"_np": np}
     exec(compile(vectorise_source(source), f"<vectorised {name}>", "exec"), namespace)
     return namespace[name]
-
-
-def _outputs(source: str) -> list:
-    """The expressions a traced function's source returns (its final ``return``)."""
-    tail = source.rstrip().rpartition("return ")[2]  # the last statement: parse it alone
-    value = ast.parse(tail, mode="eval").body
-    return value.elts if isinstance(value, (ast.Tuple, ast.List)) else [value]
 
 
 __all__ = ["BLOCK_ROWS", "row_function", "vectorise_source"]

@@ -95,9 +95,9 @@ class SolverSettings:
         ``compiled`` contact connectors (cached on disk per parameter set), the PreStep's
         track ahead and profile table feed and the post-processing's frames along the path
         (one compile per machine). The post-processing's contact law runs on numpy arrays
-        either way (:func:`contact.vectorised.row_function`). The first run of a new vehicle/track parameter set compiles for several
-        seconds (about 5 s measured on a loaded machine), later runs and a sweep's other
-        speeds load it; a study whose every
+        either way (:func:`contact.vectorised.row_function`). The first run of a new
+        vehicle/track parameter set compiles for several seconds (about 5 s measured on a
+        loaded machine), later runs and a sweep's other speeds load it; a study whose every
         case has parameters of its own (a Monte Carlo: ``tolerances``) runs faster with
         False. Without numba the Python functions run either way.
     progress : bool

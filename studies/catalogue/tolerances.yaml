@@ -95,8 +95,8 @@ tolerances:
 # case has contact parameters of its own, so machine code would be compiled for each case
 # (measured on one case of this study's track, 14 s at 100 km/h with a new conicity: 16.5 s of
 # CPU with machine code, of which about 5 s compiling the contact connector and 6 s the
-# post-processing function, which is since compiled only for long runs, against 8.5 s in
-# Python). Python runs the same laws (results equal to rounding,
+# post-processing function, which since runs on numpy arrays and compiles nothing, against
+# 8.5 s in Python). Python runs the same laws (results equal to rounding,
 # tests/vehicle_models/test_native_code.py).
 solver:
   machine_code: false

@@ -135,7 +135,6 @@ def conical_wheelset_columns(model, name: str, out: dict) -> None:
     vel = model.sensor_data(name, "velocity")[:, 1:]
     omega = model.sensor_data(name, "angular_velocity")[:, 1:]
     rot = _rotations(model, name)
-    n = len(pos)
     cols = {}
     unbalanced = model.contact.imbalance_mass > 0.0
     if windows is not None:  # seed 001 track masses: forces relative to the deflected rails
@@ -160,7 +159,7 @@ def conical_wheelset_columns(model, name: str, out: dict) -> None:
     if spin:
         inputs.append(spin_angles(model, name, times, rot)[:, None])
     rows = details_rows(params, spin=spin)
-    values = rows(np.column_stack(inputs)) if n else np.empty((0, 7 + 2 * _WHEEL_VALUES))
+    values = rows(np.column_stack(inputs))
     cols["y"] = values[:, 6] + shift
     cols["yaw"] = np.arctan2(-dot3(axle, tangent), dot3(axle, lateral))
     for i, side in enumerate(SIDES):

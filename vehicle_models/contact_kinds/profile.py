@@ -158,19 +158,14 @@ class ProfileContactKind(CompiledContacts):
         h = self.step
         shifts = [self._shifts(index, [p[0] + h * v[0], p[1] + h * v[1], p[2] + h * v[2]])
                   for index, (p, v) in enumerate(zip(positions, velocities))]
-        for fed, row in zip(self.profile_feeds, self._wheelset_feeds(shifts)):
-            fed[:] = row
+        for fed, row in zip(self.profile_feeds, self._feed_rows(shifts)):
+            fed[:] = row  # into the arrays the connectors read
         return offsets
 
-    def _wheelset_feeds(self, shifts: list) -> list:
-        """Both wheels' table feeds for each wheelset's ``[left, right]`` shift [m] in one
-        call of :func:`contact.profile_feed.wheelset_feeds` (machine code by default)."""
-        out = self._feed_rows(shifts)
-        return out.tolist() if isinstance(out, np.ndarray) else out
-
     def _feed_rows(self, shifts):
-        """:meth:`_wheelset_feeds` as an array (n, ``2 WHEEL_FEED_SIZE``) with the machine
-        code, else as lists."""
+        """Both wheels' table feeds for each wheelset's ``[left, right]`` shift [m] in one
+        call of :func:`contact.profile_feed.wheelset_feeds`: an array (n,
+        ``2 WHEEL_FEED_SIZE``) with the machine code (the default), else lists."""
         kernels = self.__dict__.get("_kernels")
         if kernels is None:
             kernels = (native_module(profile_feed, FEED_KERNELS)
@@ -199,7 +194,7 @@ class ProfileContactKind(CompiledContacts):
     def wheelset_columns(self, name: str, out: dict) -> None:
         """The ``{name}.*`` time series of the solved model (see the module docstring): the
         traced law with details (:func:`profile_details_law`) on every sample at once, the
-        table fed at every sample's shift in one call (:meth:`_wheelset_feeds`)."""
+        table fed at every sample's shift in one call (:meth:`_feed_rows`)."""
         model = self.model
         stations, frames, lateral_shift = _frames_along(model, name)
         pos = model.sensor_data(name, "position")[:, 1:]
@@ -212,8 +207,7 @@ class ProfileContactKind(CompiledContacts):
                                   lateral_shift - frames.irregularities[:, 2]))
         feed = np.asarray(self._feed_rows(shifts), dtype=float).reshape(n, 2 * WHEEL_FEED_SIZE)
         rows = profile_details_law(model.contact)
-        values = rows(np.column_stack((pos, vel, axle, omega, frames.inputs(), feed))) if n \
-            else np.empty((0, 7 + 2 * _WHEEL_VALUES))
+        values = rows(np.column_stack((pos, vel, axle, omega, frames.inputs(), feed)))
         cols = {"y": values[:, 6],
                 "yaw": np.arctan2(-dot3(axle, frames.tangent), dot3(axle, frames.lateral)),
                 "outer_rail_deflection": None}  # its place in the table; computed below
