@@ -205,6 +205,7 @@ def simulate(vehicle: str | os.PathLike | Mapping, track: str | os.PathLike | Ma
         "contact_kind": model.contact_kind.name,
         "step_policy": step_policy,
         "contact_machine_code": contact_code(model),
+        "contact_coupling": model.contact_coupling,
         "parameters": {"vehicle": veh, "track": trk, "solver": solver.as_dict()},
     }
     summary.update(summary_indicators(table, static_wheel_load=model.layout.static_wheel_load))

@@ -33,7 +33,8 @@ import numpy as np
 import exudyn as exu
 import exudyn.graphics as graphics
 from exudyn.itemInterface import (LoadForceVector, MarkerBodyRigid,
-                                  ObjectConnectorRigidBodySpringDamper, SensorNode)
+                                  ObjectConnectorRigidBodySpringDamper, ObjectGenericODE2,
+                                  SensorNode)
 from exudyn.rigidBodyUtilities import RigidBodyInertia
 
 from contact.ops import FLOAT
@@ -675,9 +676,25 @@ class VehicleModel:
                             user_function=self._guide_function(k_y, k_yaw))
 
     def _build_contacts(self) -> None:
+        """The wheel-rail contacts: one ``ObjectGenericODE2`` on all wheelset nodes when the
+        contact kind offers it (``generalised``, :attr:`SolverSettings.contact_coupling`),
+        else one connector per wheelset; sets :attr:`contact_coupling` to the one built."""
+        self.contact_coupling = "connectors"
         if self.windows is not None:  # seed 001 track masses: each wheelset on its window
             self.windows.build()
             return
+        generalised = getattr(self.contact_kind, "generalised", None)
+        if generalised is not None and self.rotation_coordinates == "tait_bryan":
+            nodes = [self.nodes[name] for name in self.wheelset_names]
+            function = generalised(nodes)
+            if function is not None:  # all wheelsets' contacts in one object
+                self.contact_coupling = "generic"
+                self._keep_alive.append(function)
+                empty = np.zeros((0, 0))
+                self.mbs.AddObject(ObjectGenericODE2(
+                    nodeNumbers=nodes, massMatrix=empty, stiffnessMatrix=empty,
+                    dampingMatrix=empty, forceVector=np.zeros(0), forceUserFunction=function))
+                return
         for index, name in enumerate(self.wheelset_names):
             m1 = self._marker(self.bodies[name], (0.0, 0.0, 0.0), AXLE_TO_JOINT_Z)
             self._connector(self.ground_contact_marker, m1,

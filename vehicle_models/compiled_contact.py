@@ -28,6 +28,18 @@ the reference's own code, on traced floats: :func:`contact.wheelset.forces_in_gl
 the joint arithmetic of :mod:`vehicle_models.joint_frames` (exact sines and cosines of the
 joint angles).
 
+By default (``SolverSettings.contact_coupling == "generic"``) the contacts of all wheelsets
+act through one Exudyn ``ObjectGenericODE2`` on the wheelsets' Tait-Bryan nodes
+(:meth:`CompiledContacts.generalised`): one machine-code call per evaluation
+(:func:`vehicle_models.native_code.native_generalised`) computes each wheelset's joint
+quantities from its node's coordinates (:func:`vehicle_models.joint_frames.node_joint_inputs`),
+runs the same traced function and maps its return vector to generalised forces
+(:func:`vehicle_models.joint_frames.node_generalised_load`). Exudyn converts the arguments of
+every Python connector call (about 3.4 us a call, measured), so one call instead of one per
+wheelset saves that three times per evaluation. Without machine code, with an imbalance (its
+spin angle comes from the connector's joint rotation) or on rotation-vector wheelsets, one
+connector per wheelset remains (:meth:`CompiledContacts.function`).
+
 Tracks with seed 001 supports (the wheelsets roll on track windows,
 :mod:`vehicle_models.track_windows`) and the linearisation keep the reference functions.
 """
@@ -41,7 +53,8 @@ from contact.wheelset import TrackFrame, forces_in_global_axes, frame_ahead
 from track.alignment_tables import (CURRENT_STATION, FRAME_SIZE, LATERAL_OFFSET,
                                      PREDICTED_STATION)
 from vehicle_models.joint_frames import joint_load, joint_state
-from vehicle_models.native_code import cached_optimise, native, packed_arguments
+from vehicle_models.native_code import (cached_optimise, native, native_generalised,
+                                         packed_arguments)
 from vehicle_models.track_ahead import track_ahead
 
 #: Names of the traced function's arguments: the connector's joint quantities, then the feed.
@@ -79,6 +92,35 @@ def connector_law(params, joint_rows: tuple, *, spin: bool, machine_code: bool =
     cache = params.__dict__.setdefault("_traced_laws", {})
     key = ("connector", joint_rows, spin, machine_code)
     fn = cache.get(key)
+    if fn is None:
+        traced = _traced_connector(params, joint_rows, spin=spin)
+        fn = cache[key] = (native(traced, packed=_PACKED) if machine_code
+                           else packed_arguments(traced, *_PACKED))
+    return fn
+
+
+#: The traced connector's packed arguments (:func:`vehicle_models.native_code.native`): the
+#: joint quantities as floats, the track feed as one array.
+_PACKED = (len(_JOINT_INPUTS), (len(_FEED_INPUTS),))
+
+
+def generalised_law(params, joint_rows: tuple):
+    """The contact of every wheelset from their Tait-Bryan nodes' coordinates in one machine
+    code call (:func:`vehicle_models.native_code.native_generalised` of the traced connector
+    function without imbalance; cached on ``params``), or None without machine code."""
+    cache = params.__dict__.setdefault("_traced_laws", {})
+    key = ("generalised", joint_rows)
+    if key not in cache:
+        cache[key] = native_generalised(_traced_connector(params, joint_rows, spin=False),
+                                        packed=_PACKED)
+    return cache[key]
+
+
+def _traced_connector(params, joint_rows: tuple, *, spin: bool):
+    """The traced float function of :func:`connector_law` (cached on ``params``)."""
+    cache = params.__dict__.setdefault("_traced_laws", {})
+    key = ("connector traced", joint_rows, spin)
+    fn = cache.get(key)
     if fn is not None:
         return fn
 
@@ -104,10 +146,7 @@ def connector_law(params, joint_rows: tuple, *, spin: bool, machine_code: bool =
     law.__name__ = "contact_connector"
     names = _JOINT_INPUTS + _FEED_INPUTS + (("spin_angle",) if spin else ())
     # Exudyn converts lists fast
-    fn = compile_law(law, names, returns_list=True, optimise=cached_optimise)
-    packed = (len(_JOINT_INPUTS), (len(_FEED_INPUTS),))
-    fn = cache[key] = (native(fn, packed=packed) if machine_code
-                       else packed_arguments(fn, *packed))
+    fn = cache[key] = compile_law(law, names, returns_list=True, optimise=cached_optimise)
     return fn
 
 
@@ -169,6 +208,45 @@ class CompiledContacts:
                                   spin_angle=model.contact_spin_angle if spin else None)
         self.functions.append(contact)
         return contact
+
+    def generalised(self, nodes: list[int]):
+        """The ``forceUserFunction`` of one ``ObjectGenericODE2`` on the wheelsets' Tait-Bryan
+        ``nodes`` (in the order of ``model.wheelset_names``) that applies every wheelset's
+        contact (``SolverSettings.contact_coupling == "generic"``), fed at the initial
+        stations; None when the connectors are to be used instead (another coupling, no
+        machine code, an imbalance). The feeds are then rows of one array per feed, updated
+        in place as before."""
+        model = self.model
+        if (model.solver.contact_coupling != "generic" or not model.solver.machine_code
+                or model.contact.imbalance_mass > 0.0):
+            return None
+        kernel = self._generalised_law()
+        if kernel is None:
+            return None
+        arrays = self._feed_arrays(len(nodes))
+        refs = np.concatenate([np.asarray(model.mbs.GetNode(node)["referenceCoordinates"],
+                                          dtype=float) for node in nodes])
+        g = np.array(model._g, dtype=float)
+        self.laws.append(kernel)
+
+        def contacts(mbs, t, itemNumber, q, q_t):
+            return kernel(np.array(q), np.array(q_t), refs, g, *arrays)
+
+        self.functions.append(contacts)
+        return contacts
+
+    def _generalised_law(self):
+        """The machine code of :meth:`generalised` (None without)."""
+        return generalised_law(self.model.contact, self.model._g)
+
+    def _feed_arrays(self, count: int) -> tuple[np.ndarray, ...]:
+        """The feed arrays of :meth:`generalised` (one row per wheelset; ``self.feeds`` their
+        rows), fed at the wheelsets' initial stations."""
+        rows = np.zeros((count, len(_FEED_INPUTS)))
+        self.feeds = [rows[i] for i in range(count)]
+        for index in range(count):
+            self._feed(index, self.model.state.stations[index])
+        return (rows,)
 
     def _feed_row(self, index: int, row: list) -> None:
         """Feed wheelset ``index`` from a :class:`~vehicle_models.track_ahead.TrackAhead` row:

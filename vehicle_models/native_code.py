@@ -143,6 +143,72 @@ def native(fn, *, packed: tuple[int, tuple[int, ...]] | None = None):
     return compiled
 
 
+def native_generalised(fn, *, packed: tuple[int, tuple[int, ...]]):
+    """A traced contact connector function ``fn`` (with its ``source``) as machine code that
+    evaluates the contacts of several wheelsets from their nodes' coordinates in one call.
+
+    ``fn`` takes the 11 joint quantities of a wheelset's contact connector and its feeds
+    (``packed = (11, sizes)``, as :func:`native`). The returned
+    ``generalised(q, qt, refs, g, *feeds)`` takes the ODE2 coordinates ``q`` and their rates
+    ``qt`` of wheelsets on Tait-Bryan nodes (6 each, in order; float64 arrays), their
+    reference coordinates ``refs``, the joint rotation ``g`` of the ground marker (9, row-major)
+    and per feed a float64 array of ``(wheelsets, size)`` (one row per wheelset, the rows the
+    PreStep updates in place), and returns the generalised forces on ``q`` (float64 array):
+    per wheelset the joint quantities of :func:`vehicle_models.joint_frames.node_joint_inputs`,
+    ``fn`` on them, and its return vector mapped by
+    :func:`vehicle_models.joint_frames.node_generalised_load` (both compiled with it). None
+    when there is no machine code (numba missing or switched off, no traced source, a compile
+    failure): the caller then keeps one connector per wheelset.
+    """
+    if os.environ.get(NATIVE_ENV, "1") == "0" or getattr(fn, "source", None) is None:
+        return None
+    try:
+        import numba
+        import numpy as np
+    except ImportError:
+        return None
+    from vehicle_models import joint_frames
+
+    start, sizes = packed
+    kernels = "\n\n".join(inspect.getsource(f) for f in (joint_frames.node_joint_inputs,
+                                                         joint_frames.node_generalised_load))
+    text = (f"import math\nimport math as _m\n\nimport numba as _nb\nimport numpy as _np\n\n\n"
+            f"{_tuple_return(fn.source)}\n\n\n_traced = _nb.njit(**{JIT_OPTIONS!r})(traced)\n\n\n"
+            f"{kernels}\n\n_inputs = _nb.njit(**{JIT_OPTIONS!r})(node_joint_inputs)\n"
+            f"_load = _nb.njit(**{JIT_OPTIONS!r})(node_generalised_load)\n\n\n"
+            f"{_generalised_source(fn.__code__.co_argcount, start, sizes)}")
+    try:
+        module = _cached_module(numba, text, "generalised")
+        compiled = numba.njit(**JIT_OPTIONS)(module.generalised)
+        compiled(np.zeros(6), np.zeros(6), np.zeros(6), np.zeros(9),
+                 *[np.zeros((1, n)) for n in sizes])  # compile (or load) now
+    except Exception:  # noqa: BLE001 - any failure keeps the connectors
+        return None
+    compiled.source = fn.source
+    compiled.machine_code = True
+    return compiled
+
+
+def _generalised_source(count: int, start: int, sizes: tuple[int, ...]) -> str:
+    """Source of ``generalised(q, qt, refs, g, a0, ...)`` (see :func:`native_generalised`):
+    ``traced``'s ``count`` arguments are the ``start`` joint quantities, then row ``i`` of each
+    feed array."""
+    if start != 11 or count != start + sum(sizes):
+        raise ValueError("a generalised contact function takes the 11 joint quantities and "
+                         "its feeds, nothing else")
+    arrays = [f"a{j}" for j in range(len(sizes))]
+    inner = [f"j[{i}]" for i in range(start)]
+    for array, size in zip(arrays, sizes):
+        inner += [f"{array}[i, {m}]" for m in range(size)]
+    return (f"def generalised(q, qt, refs, g, {', '.join(arrays)}):\n"
+            f"    out = _np.empty(q.shape[0])\n"
+            f"    for i in range(q.shape[0] // 6):\n"
+            f"        k = 6 * i\n"
+            f"        j = _inputs(g, q, qt, refs, k)\n"
+            f"        _load(g, q, refs, k, _traced({', '.join(inner)}), out)\n"
+            f"    return out\n")
+
+
 def _packed_source(count: int, start: int, sizes: tuple[int, ...]) -> str:
     """Source of ``packed(...)``: ``traced``'s ``count`` arguments with those from ``start``
     on taken from arrays of ``sizes`` (see :func:`native`)."""

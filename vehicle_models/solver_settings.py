@@ -9,6 +9,7 @@ INTEGRATORS = ("generalized_alpha", "trapezoidal")
 ROTATION_COORDINATES = ("tait_bryan", "rotation_vector", "euler_parameters")
 CONTACT_FUNCTIONS = ("compiled", "python", "symbolic")
 ELEMENT_FUNCTIONS = ("symbolic", "python")
+CONTACT_COUPLINGS = ("generic", "connectors")
 
 
 @dataclass(frozen=True)
@@ -85,6 +86,17 @@ class SolverSettings:
         falls back to ``python`` without ``exudyn.symbolic``. Recorded results are
         post-processed with the Python law either way. The three agree to rounding; the
         symbolic functions run slower (README, section Speed).
+    contact_coupling : str
+        How the ``compiled`` contacts act on the wheelsets: ``generic`` (default: the contacts
+        of all wheelsets in one Exudyn ``ObjectGenericODE2`` on the wheelsets' nodes, one
+        machine-code call per evaluation from the nodes' coordinates,
+        :func:`vehicle_models.native_code.native_generalised`; Exudyn spends about 3.4 us
+        converting the arguments of each Python connector call, measured, and this is one call
+        instead of one per wheelset) or ``connectors`` (one rigid-body spring-damper connector
+        per wheelset, whose user function gets the joint quantities). ``generic`` needs the
+        machine code, Tait-Bryan wheelsets and no imbalance; otherwise the connectors are used.
+        The two agree to rounding (the same traced law on the same joint quantities,
+        ``tests/vehicle_models/test_compiled_contact.py``).
     element_functions : str
         How the other user-function connectors are evaluated (the nonlinear lateral secondary
         elements, the axlebox stops, the speed driver and the couplers,
@@ -118,6 +130,7 @@ class SolverSettings:
     contact_onset_m: float = 2.0e-5
     rotation_coordinates: str = "tait_bryan"
     contact_functions: str = "compiled"
+    contact_coupling: str = "generic"
     element_functions: str = "symbolic"
     machine_code: bool = True
     progress: bool = False
@@ -126,7 +139,8 @@ class SolverSettings:
         for name, choices in (("integrator", INTEGRATORS),
                               ("rotation_coordinates", ROTATION_COORDINATES),
                               ("element_functions", ELEMENT_FUNCTIONS),
-                              ("contact_functions", CONTACT_FUNCTIONS)):
+                              ("contact_functions", CONTACT_FUNCTIONS),
+                              ("contact_coupling", CONTACT_COUPLINGS)):
             value = getattr(self, name)
             if value not in choices:
                 raise ValueError(f"solver {name}: expected one of {', '.join(choices)}, "

@@ -22,8 +22,12 @@ SPEED = 100.0 / 3.6
 
 
 def _models(track="curve_R350_h150", overrides=None, vehicle="uz_highspeed_2axle"):
+    """The reference and the compiled model, the compiled one with a connector per wheelset
+    (whose user functions these tests call)."""
     veh, trk = resolve_case(vehicle, track, overrides=overrides)
-    return tuple(VehicleModel(veh, trk, speed=SPEED, solver=SolverSettings(contact_functions=m))
+    return tuple(VehicleModel(veh, trk, speed=SPEED,
+                              solver=SolverSettings(contact_functions=m,
+                                                    contact_coupling="connectors"))
                  for m in ("python", "compiled"))
 
 
@@ -92,3 +96,58 @@ def test_compiled_curving_run_matches_python():
         assert np.abs(py[f"ws{i}.y"] - fast[f"ws{i}.y"]).max() < 1.0e-9
         for side in ("left", "right"):
             assert np.abs(py[f"ws{i}.{side}.flange"] - fast[f"ws{i}.{side}.flange"]).max() < 1.0
+
+
+def test_generic_coupling_runs_as_the_connectors():
+    """Second formulation: the contacts of all wheelsets in one generic object, evaluated
+    from the nodes' coordinates (:func:`vehicle_models.joint_frames.node_joint_inputs`,
+    :func:`node_generalised_load`), and one connector per wheelset (Exudyn's own joint
+    kinematics) run the same 4 s in flange contact on the R = 350 m curve to rounding: every
+    wheelset's and the body's lateral displacement [m] and yaw or roll [rad] within 1e-10
+    (measured: 8e-12), the flange forces within 1e-8 of their largest value (measured:
+    7e-10)."""
+    runs = {c: studies.simulate("uz_highspeed_2axle", "curve_R350_h150", speed_kmh=100.0,
+                                duration_s=4.0, initial_station_m=150.0, contact_coupling=c)
+            for c in ("generic", "connectors")}
+    generic, connectors = runs["generic"], runs["connectors"]
+    assert generic.summary["contact_coupling"] == "generic"
+    assert connectors.summary["contact_coupling"] == "connectors"
+    assert connectors["ws1.right.flange"].min() > 10.0e3  # flanging on the outer rail
+    for key in [f"ws{i}.{q}" for i in range(1, 5) for q in ("y", "yaw")] + ["body.y",
+                                                                           "body.roll"]:
+        assert np.abs(generic[key] - connectors[key]).max() <= 1e-10, key
+    for key in [f"ws{i}.{side}.flange" for i in range(1, 5) for side in ("left", "right")]:
+        scale = np.abs(connectors[key]).max()
+        assert np.abs(generic[key] - connectors[key]).max() <= 1e-8 * scale, key
+
+
+def _object_types(model) -> list[str]:
+    mbs = model.mbs
+    return [mbs.GetObject(i)["objectType"] for i in range(mbs.systemData.NumberOfObjects())]
+
+
+@pytest.mark.parametrize("options, overrides", [
+    ({"contact_coupling": "connectors"}, None),
+    ({"machine_code": False}, None),
+    ({"rotation_coordinates": "rotation_vector"}, None),
+    ({"contact_functions": "python"}, None),
+    ({}, {"vehicle": {"wheelset.imbalance": {"mass": 0.5, "radius": 0.5,
+                                             "wheel": "left"}}}),
+], ids=["asked", "no_machine_code", "rotation_vectors", "python_law", "imbalance"])
+def test_connectors_where_the_generic_object_does_not_apply(options, overrides):
+    """The generic object needs machine code, Tait-Bryan wheelsets and no imbalance (the spin
+    angle): otherwise one connector per wheelset, and the model says so."""
+    veh, trk = resolve_case("uz_highspeed_2axle", "curve_R350_h150", overrides=overrides)
+    model = VehicleModel(veh, trk, speed=SPEED, solver=SolverSettings(**options))
+    assert model.contact_coupling == "connectors"
+    assert "GenericODE2" not in _object_types(model)
+
+
+def test_generic_object_by_default():
+    veh, trk = resolve_case("uz_highspeed_2axle", "curve_R350_h150")
+    model = VehicleModel(veh, trk, speed=SPEED, solver=SolverSettings())
+    assert model.contact_coupling == "generic"
+    types = _object_types(model)
+    assert types.count("GenericODE2") == 1
+    # the remaining user-function connectors: the speed driver and the two lateral elements
+    assert types.count("ConnectorRigidBodySpringDamper") == 14 + 3

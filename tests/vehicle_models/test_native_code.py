@@ -26,8 +26,10 @@ def _connector_values(monkeypatch, tmp_path, native_on: bool) -> tuple[np.ndarra
     monkeypatch.setenv("RAILWAY_EXUDYN_CACHE", str(tmp_path))
     monkeypatch.setenv(NATIVE_ENV, "1" if native_on else "0")
     veh, trk = resolve_case("uz_highspeed_2axle", "curve_R350_h150")
-    model = VehicleModel(veh, trk, speed=SPEED, solver=SolverSettings())
-    law = next(iter(model.contact.__dict__["_traced_laws"].values()))
+    model = VehicleModel(veh, trk, speed=SPEED,
+                         solver=SolverSettings(contact_coupling="connectors"))
+    law = next(v for k, v in model.contact.__dict__["_traced_laws"].items()
+               if k[0] == "connector")
     values = []
     for lateral, yaw, lateral_speed in ((0.0, 0.0, 0.0), (0.004, 0.003, 0.02),
                                         (-0.0095, -0.004, -0.05)):  # the last one flanging

@@ -38,7 +38,9 @@ def test_compiled_profile_connector_matches_the_float_law(straight, lateral, yaw
     """Same six connector values: the compiled function fed at the state's station and
     shift against the float law, to 1e-9 of the largest component."""
     veh, trk, table = straight
-    model = VehicleModel(veh, trk, speed=SPEED, solver=SolverSettings(), contact_table=table)
+    model = VehicleModel(veh, trk, speed=SPEED,
+                         solver=SolverSettings(contact_coupling="connectors"),
+                         contact_table=table)
     kind = model.contact_kind
     station = 20.0
     args = _state(model, station, lateral, 5.0e-4, yaw, 0.0005, lateral_speed, 0.002)
@@ -125,3 +127,26 @@ def test_prescribed_spin_is_refused_on_the_profile_contact():
         with pytest.raises(IncompatibleParameters, match="engine"):
             _wheelset_on_uic60("S1002", f"vehicle.wheelset.gyroscopic={formulation}",
                                duration_s=0.01)
+
+
+@pytest.mark.slow
+def test_generic_coupling_runs_as_the_connectors_on_profiles():
+    """Second formulation, as for the conical contact
+    (``tests/vehicle_models/test_compiled_contact.py``): the profile contacts in one generic
+    object and one connector per wheelset run the same 1.5 s in flange contact on the
+    R = 600 m curve to rounding (displacements and yaw within 1e-10, flange forces within
+    1e-8 of their largest value)."""
+    import studies
+
+    runs = {c: studies.simulate("manchester_vehicle1", "curve_R600_h150_1435",
+                                speed_kmh=120.0, duration_s=1.5, initial_station_m=150.0,
+                                contact_coupling=c) for c in ("generic", "connectors")}
+    generic, connectors = runs["generic"], runs["connectors"]
+    assert generic.summary["contact_coupling"] == "generic"
+    assert connectors.summary["contact_coupling"] == "connectors"
+    assert connectors["ws1.right.flange"].max() > 1.0e3
+    for key in [f"ws{i}.{q}" for i in range(1, 5) for q in ("y", "yaw")]:
+        assert np.abs(generic[key] - connectors[key]).max() <= 1e-10, key
+    for key in [f"ws{i}.{side}.flange" for i in range(1, 5) for side in ("left", "right")]:
+        scale = np.abs(connectors[key]).max()
+        assert np.abs(generic[key] - connectors[key]).max() <= 1e-8 * scale, key

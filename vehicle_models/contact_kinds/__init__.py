@@ -5,6 +5,10 @@ contact and then only calls, on the object it gets:
 
 - ``connector(index)``: the Exudyn connector user function of wheelset ``index``'s contact
   with the rails (called while the model is built);
+- ``generalised(nodes)`` (optional): the ``forceUserFunction`` of one ``ObjectGenericODE2``
+  on all wheelsets' Tait-Bryan ``nodes`` that applies every contact, or None; the model then
+  builds ``connector(index)`` per wheelset
+  (:meth:`vehicle_models.compiled_contact.CompiledContacts.generalised`);
 - ``fed``: whether the PreStep calls ``update`` (the connectors have a per-step feed);
 - ``update(positions, velocities, *, rows=None)``: the PreStep feed, with the wheelsets'
   centres and their velocities at the start of the step [m, m/s] (lists of 3 floats,

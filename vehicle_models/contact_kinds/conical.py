@@ -74,6 +74,14 @@ class ConicalContactKind:
 
         return contact
 
+    def generalised(self, nodes: list[int]):
+        """The compiled contacts of all wheelsets as one generic object's function
+        (:meth:`vehicle_models.compiled_contact.CompiledContacts.generalised`), or None: then
+        :meth:`connector` per wheelset."""
+        if self.model.solver.contact_functions != "compiled":
+            return None
+        return compiled_contacts(self.model).generalised(nodes)
+
     def update(self, positions: list, velocities: list, *,
                rows: list | None = None) -> list | None:
         """PreStep: the compiled or symbolic functions' track for this step; returns the

@@ -36,8 +36,8 @@ from contact.wheelset import TrackFrame, frame_ahead
 from vehicle_models.compiled_contact import (_FEED_INPUTS, _JOINT_INPUTS, CompiledContacts,
                                              joint_connector)
 from vehicle_models.joint_frames import joint_load, joint_state
-from vehicle_models.native_code import (cached_optimise, native, native_module,
-                                         packed_arguments)
+from vehicle_models.native_code import (cached_optimise, native, native_generalised,
+                                         native_module, packed_arguments)
 from vehicle_models.recording import (SIDES, _frames_along, _rotations, dot3,
                                       outer_rail_values)
 
@@ -68,6 +68,35 @@ def profile_connector_law(params, joint_rows: tuple, *, spin: bool = False,
     cache = params.__dict__.setdefault("_traced_laws", {})
     key = ("profile_connector", joint_rows, spin, machine_code)
     fn = cache.get(key)
+    if fn is None:
+        traced = _traced_profile_connector(params, joint_rows, spin=spin)
+        fn = cache[key] = (native(traced, packed=_PACKED) if machine_code
+                           else packed_arguments(traced, *_PACKED))
+    return fn
+
+
+#: The traced profile connector's packed arguments: the joint quantities as floats, the track
+#: feed and the profile feed as two arrays.
+_PACKED = (len(_JOINT_INPUTS), (len(_FEED_INPUTS), len(_PROFILE_INPUTS)))
+
+
+def generalised_profile_law(params, joint_rows: tuple):
+    """:func:`vehicle_models.compiled_contact.generalised_law` of the profile connector: every
+    wheelset's profile contact from their nodes' coordinates in one machine-code call (cached
+    on ``params``), or None without machine code."""
+    cache = params.__dict__.setdefault("_traced_laws", {})
+    key = ("generalised profile", joint_rows)
+    if key not in cache:
+        cache[key] = native_generalised(
+            _traced_profile_connector(params, joint_rows, spin=False), packed=_PACKED)
+    return cache[key]
+
+
+def _traced_profile_connector(params, joint_rows: tuple, *, spin: bool):
+    """The traced float function of :func:`profile_connector_law` (cached on ``params``)."""
+    cache = params.__dict__.setdefault("_traced_laws", {})
+    key = ("profile_connector traced", joint_rows, spin)
+    fn = cache.get(key)
     if fn is not None:
         return fn
     n_track = len(_FEED_INPUTS)
@@ -88,10 +117,7 @@ def profile_connector_law(params, joint_rows: tuple, *, spin: bool = False,
 
     law.__name__ = "profile_contact_connector"
     names = _JOINT_INPUTS + _FEED_INPUTS + _PROFILE_INPUTS + (("spin_angle",) if spin else ())
-    fn = compile_law(law, names, returns_list=True, optimise=cached_optimise)
-    packed = (len(_JOINT_INPUTS), (n_track, len(_PROFILE_INPUTS)))
-    fn = cache[key] = (native(fn, packed=packed) if machine_code
-                       else packed_arguments(fn, *packed))
+    fn = cache[key] = compile_law(law, names, returns_list=True, optimise=cached_optimise)
     return fn
 
 
@@ -140,15 +166,31 @@ class ProfileContactKind(CompiledContacts):
         self.laws.append(law)
         self.feeds.append(np.zeros(len(_FEED_INPUTS)))
         self.profile_feeds.append(np.zeros(2 * WHEEL_FEED_SIZE))
-        station = model.state.stations[index]
-        self._feed(index, station)
-        origin, _, lateral, _ = model.alignment.frame(station)
-        start = [origin[k] + model.initial_lateral * lateral[k] for k in range(3)]
-        self.profile_feeds[index][:] = self.profile.feed(*self._shifts(index, start))
+        self._feed(index, model.state.stations[index])
+        self._initial_profile_feed(index)
         contact = joint_connector(law, self.feeds[index], self.profile_feeds[index],
                                   spin_angle=model.contact_spin_angle if spin else None)
         self.functions.append(contact)
         return contact
+
+    def _generalised_law(self):
+        return generalised_profile_law(self.model.contact, self.model._g)
+
+    def _feed_arrays(self, count: int) -> tuple[np.ndarray, ...]:
+        """The track feed rows (:meth:`CompiledContacts._feed_arrays`) and the profile table
+        feed rows, fed at the initial stations and lateral positions."""
+        rows = super()._feed_arrays(count)
+        profile_rows = np.zeros((count, 2 * WHEEL_FEED_SIZE))
+        self.profile_feeds = [profile_rows[i] for i in range(count)]
+        for index in range(count):
+            self._initial_profile_feed(index)
+        return (*rows, profile_rows)
+
+    def _initial_profile_feed(self, index: int) -> None:
+        model = self.model
+        origin, _, lateral, _ = model.alignment.frame(model.state.stations[index])
+        start = [origin[k] + model.initial_lateral * lateral[k] for k in range(3)]
+        self.profile_feeds[index][:] = self.profile.feed(*self._shifts(index, start))
 
     def update(self, positions: list, velocities: list, *, rows: list | None = None) -> list:
         """PreStep: track frame and table at the predicted end-of-step position; returns the
