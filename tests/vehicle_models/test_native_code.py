@@ -67,6 +67,15 @@ def test_switched_off_or_without_source_the_python_function_is_kept(monkeypatch)
     assert native(plain) is plain  # no traced source: nothing to compile
 
 
+def test_switched_off_the_model_keeps_one_connector_per_wheelset(monkeypatch):
+    """Without machine code there is no generic contact object
+    (:func:`vehicle_models.native_code.native_generalised` gives None)."""
+    monkeypatch.setenv(NATIVE_ENV, "0")
+    veh, trk = resolve_case("uz_highspeed_2axle", "curve_R350_h150")
+    model = VehicleModel(veh, trk, speed=SPEED, solver=SolverSettings())
+    assert model.contact_coupling == "connectors"
+
+
 def test_machine_code_returns_the_traced_values(monkeypatch, tmp_path):
     """A small traced source with a branch and math functions, compiled: same values as the
     Python function (a tuple instead of a list), a division by zero gives inf, not an error."""
