@@ -89,14 +89,20 @@ def connector_law(params, joint_rows: tuple, *, spin: bool, machine_code: bool =
         :meth:`CompiledContacts.update`, 33 floats: one float64 array (``native``'s
         ``packed``; the same convention without machine code).
     """
+    return machine_law(params, ("connector", joint_rows, spin, machine_code),
+                       lambda: _traced_connector(params, joint_rows, spin=spin), _PACKED,
+                       machine_code=machine_code)
+
+
+def machine_law(params, key: tuple, traced, packed: tuple, *, machine_code: bool):
+    """``traced()`` (a traced connector function) with :func:`~vehicle_models.native_code.
+    native`'s ``packed`` calling convention, as machine code or not, made once per ``key`` and
+    kept on ``params`` (a parameter set's laws)."""
     cache = params.__dict__.setdefault("_traced_laws", {})
-    key = ("connector", joint_rows, spin, machine_code)
-    fn = cache.get(key)
-    if fn is None:
-        traced = _traced_connector(params, joint_rows, spin=spin)
-        fn = cache[key] = (native(traced, packed=_PACKED) if machine_code
-                           else packed_arguments(traced, *_PACKED))
-    return fn
+    if key not in cache:
+        fn = traced()
+        cache[key] = native(fn, packed=packed) if machine_code else packed_arguments(fn, *packed)
+    return cache[key]
 
 
 #: The traced connector's packed arguments (:func:`vehicle_models.native_code.native`): the
@@ -108,11 +114,17 @@ def generalised_law(params, joint_rows: tuple):
     """The contact of every wheelset from their Tait-Bryan nodes' coordinates in one machine
     code call (:func:`vehicle_models.native_code.native_generalised` of the traced connector
     function without imbalance; cached on ``params``), or None without machine code."""
+    return generalised_machine_law(params, ("generalised", joint_rows),
+                                   lambda: _traced_connector(params, joint_rows, spin=False),
+                                   _PACKED)
+
+
+def generalised_machine_law(params, key: tuple, traced, packed: tuple):
+    """:func:`~vehicle_models.native_code.native_generalised` of ``traced()``, made once per
+    ``key`` and kept on ``params`` (None without machine code)."""
     cache = params.__dict__.setdefault("_traced_laws", {})
-    key = ("generalised", joint_rows)
     if key not in cache:
-        cache[key] = native_generalised(_traced_connector(params, joint_rows, spin=False),
-                                        packed=_PACKED)
+        cache[key] = native_generalised(traced(), packed=packed)
     return cache[key]
 
 

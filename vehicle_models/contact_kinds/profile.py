@@ -34,10 +34,10 @@ from contact.profile_wheelset import (PATCH_DETAIL_KEYS, PATCH_FEED, PATCHES,
 from contact.vectorised import row_function
 from contact.wheelset import TrackFrame, frame_ahead
 from vehicle_models.compiled_contact import (_FEED_INPUTS, _JOINT_INPUTS, CompiledContacts,
-                                             joint_connector)
+                                             generalised_machine_law, joint_connector,
+                                             machine_law)
 from vehicle_models.joint_frames import joint_load, joint_state
-from vehicle_models.native_code import (cached_optimise, native, native_generalised,
-                                         native_module, packed_arguments)
+from vehicle_models.native_code import cached_optimise, native_module
 from vehicle_models.recording import (SIDES, _frames_along, _rotations, dot3,
                                       outer_rail_values)
 
@@ -65,14 +65,9 @@ def profile_connector_law(params, joint_rows: tuple, *, spin: bool = False,
     float64 arrays (``native``'s ``packed``; ``spin``: the last argument is the spin angle for
     the imbalance force; ``machine_code``: compiled by
     :func:`vehicle_models.native_code.native`)."""
-    cache = params.__dict__.setdefault("_traced_laws", {})
-    key = ("profile_connector", joint_rows, spin, machine_code)
-    fn = cache.get(key)
-    if fn is None:
-        traced = _traced_profile_connector(params, joint_rows, spin=spin)
-        fn = cache[key] = (native(traced, packed=_PACKED) if machine_code
-                           else packed_arguments(traced, *_PACKED))
-    return fn
+    return machine_law(params, ("profile_connector", joint_rows, spin, machine_code),
+                       lambda: _traced_profile_connector(params, joint_rows, spin=spin),
+                       _PACKED, machine_code=machine_code)
 
 
 #: The traced profile connector's packed arguments: the joint quantities as floats, the track
@@ -84,12 +79,9 @@ def generalised_profile_law(params, joint_rows: tuple):
     """:func:`vehicle_models.compiled_contact.generalised_law` of the profile connector: every
     wheelset's profile contact from their nodes' coordinates in one machine-code call (cached
     on ``params``), or None without machine code."""
-    cache = params.__dict__.setdefault("_traced_laws", {})
-    key = ("generalised profile", joint_rows)
-    if key not in cache:
-        cache[key] = native_generalised(
-            _traced_profile_connector(params, joint_rows, spin=False), packed=_PACKED)
-    return cache[key]
+    return generalised_machine_law(
+        params, ("generalised profile", joint_rows),
+        lambda: _traced_profile_connector(params, joint_rows, spin=False), _PACKED)
 
 
 def _traced_profile_connector(params, joint_rows: tuple, *, spin: bool):
