@@ -15,8 +15,8 @@ nonlinearities on) with
   ``element_functions="python"``, the reference formulation),
 - ``symbolic``: symbolic (C++) contact functions (``contact_functions="symbolic"``; not run
   by default, see :data:`DEFAULT_VARIANTS`),
-- ``curving``: the ``solver`` settings of the ``curving`` study (its YAML: 5 ms step, Newton
-  tolerance 1e-3),
+- ``curving``: the ``solver`` settings of the ``curving`` study (its YAML gives none, so
+  its cases take the step policy: at this speed the same 5 ms and 1e-3 as ``default``),
 - ``reference``: 1 ms step, Newton tolerance 1e-6, the reference of the accuracy table,
 - ``profile``: the default settings on the profile contact case (``manchester_vehicle1``,
   S1002 wheels on UIC60 rails, ``curve_R600_h150_1435``, 120 km/h, same duration),

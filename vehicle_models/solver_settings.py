@@ -184,8 +184,18 @@ QUASI_STATIC_NEWTON_TOLERANCE = 1.0e-3
 QUASI_STATIC_MAX_SPEED_KMH = 140.0
 
 
+#: Step of a quasi-static case up to :data:`QUASI_STATIC_LONG_STEP_MAX_KMH` [s] (when the
+#: sampling period is a multiple of it; :func:`case_step_policy`).
+QUASI_STATIC_LONG_STEP_S = 1.0e-2
+#: Highest running speed [km/h] at which a quasi-static case takes
+#: :data:`QUASI_STATIC_LONG_STEP_S` (validated at 40-80 km/h on R = 350 m and 650 m).
+QUASI_STATIC_LONG_STEP_MAX_KMH = 80.0
+
 #: Largest step of a run with the profile contact [s] (:func:`case_step_policy`).
 PROFILE_STEP_S = 1.25e-3
+#: Newton's relative tolerance of a run whose only dynamic property is the profile contact
+#: [-] (:func:`case_step_policy`).
+PROFILE_NEWTON_TOLERANCE = 1.0e-3
 #: Largest step of a run over rail-joint dips (``periodic_dip`` irregularities) [s].
 JOINT_DIP_STEP_S = 1.0e-3
 
@@ -202,6 +212,9 @@ def _is_multiple(period: float, step: float) -> bool:
     return ratio >= 1.0 - 1e-9 and abs(ratio - round(ratio)) < 1e-9
 
 
+_SAMPLING_REASON = "output step not a multiple of the quasi-static step"
+
+
 def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
                      initial_lateral_m: float, output_step_s: float | None = None,
                      centred_off_straight: bool = False) -> dict:
@@ -215,9 +228,13 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
     to
     :data:`QUASI_STATIC_MAX_SPEED_KMH`, a sampling period that is a multiple of the step)
     runs with the ``curving`` study's :data:`QUASI_STATIC_STEP_S` and
-    :data:`QUASI_STATIC_NEWTON_TOLERANCE`; a case with the profile contact with
+    :data:`QUASI_STATIC_NEWTON_TOLERANCE`, up to :data:`QUASI_STATIC_LONG_STEP_MAX_KMH` with
+    :data:`QUASI_STATIC_LONG_STEP_S` when the sampling period is a multiple of it (the
+    default's is); a case with the profile contact with
     :data:`PROFILE_STEP_S` or the largest step below it that divides the sampling period
-    (1 ms for a 2 ms period) and Newton 1e-4, a track with rail-joint dips likewise with
+    (1 ms for a 2 ms period) and Newton :data:`PROFILE_NEWTON_TOLERANCE` when the profile
+    contact is its only dynamic property (the sampling aside; else 1e-4), a track with
+    rail-joint dips likewise with
     :data:`JOINT_DIP_STEP_S` (the smaller of the two when both apply); any other with the
     :class:`SolverSettings` defaults (2 ms, 1e-4), which resolve the dynamic cases (hunting,
     the imbalance line at 200 km/h, the accelerations of the seed 001 track, the tilt
@@ -229,14 +246,21 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
     peak flange force and Y/Q within 0.04 % (``benchmarks/reference_case.py``; the issue
     asks 0.1 % and 1 %); at 140 km/h the steady means within 0.006 %, the peak flange force
     within 0.03 % and the peak Y/Q (a transient) within 0.91 %. A 10 ms step kept the
-    steady means too but moved that peak Y/Q by 3.6 % at 140 km/h. The profile contact is
+    steady means too but moved that peak Y/Q by 3.6 % at 140 km/h and by 0.80 % at 100 km/h;
+    at 40, 60 and 80 km/h on R = 350 m and at 40 and 80 km/h on R = 650 m (each run to 3/4
+    of the circular curve) 10 ms kept the steady means within 0.004 %, the peak flange
+    force within 0.12 % and the peak Y/Q within 0.08 %, hence 10 ms up to 80 km/h. The
+    profile contact is
     not quasi-static in that sense: on ``manchester_vehicle1`` with S1002 / UIC60 on
     ``curve_R600_h150_1435`` at 120 km/h the same settings moved the steady flange force by
     0.14 % and its peak by 2.9 %. On that case, sampled at 2 ms or at the step
     (``benchmarks/step_accuracy.py --only profile``), the peak Y/Q is a short event at the
     curve exit: 2 ms kept the steady means within 0.04 % but moved the peak Y/Q by 1.38 %
     and its 2 m sliding mean (EN 14363) by 1.41 % (at 100 km/h 0.07 % and 0.32 %); 1.25 ms
-    kept all within 0.69 % (the 2 m Y/Q within 0.08 %; at 100 km/h all within 0.10 %) for
+    kept all within 0.69 % (the 2 m Y/Q within 0.08 %; at 100 km/h all within 0.10 %), and
+    with Newton 1e-3 instead of 1e-4 within 0.57 % (2 m Y/Q 0.21 %; at 100 and 80 km/h all
+    within 0.45 %, steady means within 0.01 %) for 1.92 instead of 2.53 Newton iterations
+    per step (10 s at 120 km/h), for
     25-43 % more CPU time in the solver (``benchmarks/reference_case.py --only profile``,
     20 s: 9.1 s instead of 6.4-7.3 s on a loaded machine; 15-28 % more with the model build
     and post-processing); 2.5 ms moved the peak Y/Q by 1.17 % (2 m: 0.94 %), 3 ms by
@@ -296,19 +320,24 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
         ("centred start off straight track", centred_off_straight),
         (f"speed above {QUASI_STATIC_MAX_SPEED_KMH:g} km/h",
          speed_kmh > QUASI_STATIC_MAX_SPEED_KMH),
-        ("output step not a multiple of the quasi-static step",
+        (_SAMPLING_REASON,
          output_step_s is not None and not _is_multiple(output_step_s, QUASI_STATIC_STEP_S)),
     )
-    reason = next((name for name, present in reasons if present), None)
-    if reason is not None:
-        defaults = SolverSettings()
-        largest = min([defaults.step_s] + [step for step, present in (
-            (PROFILE_STEP_S, profiled), (JOINT_DIP_STEP_S, dips)) if present])
-        period = defaults.output_step_s if output_step_s is None else output_step_s
+    present = [name for name, found in reasons if found]
+    defaults = SolverSettings()
+    period = defaults.output_step_s if output_step_s is None else output_step_s
+    if present:
+        largest = min([defaults.step_s] + [step for step, found in (
+            (PROFILE_STEP_S, profiled), (JOINT_DIP_STEP_S, dips)) if found])
         return {"step_s": (defaults.step_s if largest == defaults.step_s
                            else dividing_step(period, largest)),
-                "newton_relative_tolerance": defaults.newton_relative_tolerance,
-                "policy": "dynamic", "reason": reason}
-    return {"step_s": QUASI_STATIC_STEP_S,
+                "newton_relative_tolerance": (
+                    PROFILE_NEWTON_TOLERANCE
+                    if profiled and set(present) <= {"profile contact", _SAMPLING_REASON}
+                    else defaults.newton_relative_tolerance),
+                "policy": "dynamic", "reason": present[0]}
+    long_step = (speed_kmh <= QUASI_STATIC_LONG_STEP_MAX_KMH
+                 and _is_multiple(period, QUASI_STATIC_LONG_STEP_S))
+    return {"step_s": QUASI_STATIC_LONG_STEP_S if long_step else QUASI_STATIC_STEP_S,
             "newton_relative_tolerance": QUASI_STATIC_NEWTON_TOLERANCE,
             "policy": "quasi_static", "reason": None}

@@ -18,12 +18,11 @@ profile_cases:
 # each run ends when the car-body centre has covered this share of the first circular curve;
 # the steady values are means over the second half of its stay on the curve
 end_at_curve_share: 0.75
-# Numerical settings of every run (vehicle_models.SolverSettings fields, not physics): the
-# quasi-static curving of this study is resolved by a 5 ms step with Newton's relative
-# tolerance 1e-3. Measured on the reference case (100 km/h on curve_R350_h150, 20 s) against
-# the defaults (2 ms, 1e-4): steady lateral displacement, yaw and flange force within 0.01 %,
-# peak flange force within 0.01 %, peak Y/Q within 1.5 % (the 2 ms and 1 ms runs differ by
-# 0.4 %); 3 times faster (tests/studies/test_curving_settings.py, benchmarks/reference_case.py).
-solver:
-  step_s: 0.005                          # [s] time step
-  newton_relative_tolerance: 1.0e-3      # [-]
+# Numerical settings of every run (vehicle_models.SolverSettings fields, not physics): none,
+# so that each case takes the step policy (vehicle_models.solver_settings.case_step_policy):
+# for this smooth quasi-static curving a 10 ms step up to 80 km/h and 5 ms above, with
+# Newton's relative tolerance 1e-3. Measured against 1 ms / Newton 1e-6 runs (the policy's
+# docstring; tests/studies/catalogue/test_curving_settings.py, benchmarks/reference_case.py):
+# the steady curving values within 0.012 %, the peaks within 0.12 % (Y/Q 0.91 % at 140 km/h).
+# The curving-run studies steering_wear and rail_deflection give the 5 ms explicitly.
+solver: {}

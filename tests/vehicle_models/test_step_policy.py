@@ -2,9 +2,9 @@
 
 Requirement (issue 15): a run given neither a step nor a Newton tolerance takes the quasi-static
 settings only when nothing in the case acts faster than the vehicle's response to the
-alignment; each dynamic property alone must fall back to the 2 ms default, the profile contact
-to its own 1.25 ms and rail-joint dips to 1 ms (less when the sampling period is no multiple
-of it). The accuracy of
+alignment (10 ms up to 80 km/h, 5 ms above); each dynamic property alone must fall back to the
+2 ms default, the profile contact to its own 1.25 ms and rail-joint dips to 1 ms (less when the
+sampling period is no multiple of it). The accuracy of
 the quasi-static settings is measured by benchmarks/reference_case.py against a 1 ms /
 Newton 1e-6 run (not repeated here: a slow comparison, see tests/studies/
 test_curving_settings.py).
@@ -14,7 +14,9 @@ import pytest
 
 import studies
 from studies.simulation import resolve_case
-from vehicle_models.solver_settings import (JOINT_DIP_STEP_S, PROFILE_STEP_S,
+from vehicle_models.solver_settings import (JOINT_DIP_STEP_S, PROFILE_NEWTON_TOLERANCE,
+                                            PROFILE_STEP_S, QUASI_STATIC_LONG_STEP_MAX_KMH,
+                                            QUASI_STATIC_LONG_STEP_S,
                                             QUASI_STATIC_NEWTON_TOLERANCE, QUASI_STATIC_STEP_S,
                                             SolverSettings, case_step_policy)
 
@@ -30,6 +32,23 @@ def test_smooth_curving_case_is_quasi_static(case, output_step_s):
     policy = case_step_policy(veh, trk, speed_kmh=100.0, initial_lateral_m=0.0,
                               output_step_s=output_step_s)
     assert policy == {"step_s": QUASI_STATIC_STEP_S,
+                      "newton_relative_tolerance": QUASI_STATIC_NEWTON_TOLERANCE,
+                      "policy": "quasi_static", "reason": None}
+
+
+@pytest.mark.parametrize("speed_kmh, output_step_s, step_s", [
+    (40.0, None, QUASI_STATIC_LONG_STEP_S), (80.0, 0.01, QUASI_STATIC_LONG_STEP_S),
+    (80.0, 0.05, QUASI_STATIC_LONG_STEP_S), (80.0, 0.005, QUASI_STATIC_STEP_S),
+    (80.0, 0.015, QUASI_STATIC_STEP_S), (81.0, None, QUASI_STATIC_STEP_S)])
+def test_slow_smooth_curving_takes_the_long_step(case, speed_kmh, output_step_s, step_s):
+    """Up to 80 km/h the quasi-static step is 10 ms when the sampling period is a multiple
+    of it (measured against 1 ms / 1e-6 runs at 40-80 km/h, see case_step_policy: steady
+    means within 0.004 %, peaks within 0.12 %; at 100 km/h its peak Y/Q moved by 0.8 %)."""
+    veh, trk = case
+    assert QUASI_STATIC_LONG_STEP_MAX_KMH == 80.0
+    policy = case_step_policy(veh, trk, speed_kmh=speed_kmh, initial_lateral_m=0.0,
+                              output_step_s=output_step_s)
+    assert policy == {"step_s": step_s,
                       "newton_relative_tolerance": QUASI_STATIC_NEWTON_TOLERANCE,
                       "policy": "quasi_static", "reason": None}
 
@@ -76,7 +95,9 @@ def test_profile_contact_takes_its_smaller_step_dividing_the_sampling(case, outp
     """The profile contact (alone or with another dynamic property) runs at 1.25 ms, or at
     the largest step below it that divides the sampling period (uneven samples otherwise):
     benchmarks/step_accuracy.py measured the 2 ms default moving the profile case's peak Y/Q
-    by 1.4 % against the 1 ms / 1e-6 reference (the issue allows 1 %), 1.25 ms by 0.7 %."""
+    by 1.4 % against the 1 ms / 1e-6 reference (the issue allows 1 %), 1.25 ms by 0.7 %.
+    Alone, with Newton 1e-3 (all peaks within 0.57 % at 80-120 km/h); with irregularities
+    1e-4."""
     veh, trk = dict(case[0]), dict(case[1])
     veh["wheelset"] = dict(veh["wheelset"], profile="S1002")
     trk["rail"] = dict(trk["rail"], profile="UIC60")
@@ -86,7 +107,8 @@ def test_profile_contact_takes_its_smaller_step_dividing_the_sampling(case, outp
                               output_step_s=output_step_s)
     assert policy["step_s"] == pytest.approx(step_s, rel=1e-12)
     assert {k: v for k, v in policy.items() if k != "step_s"} == {
-        "newton_relative_tolerance": 1.0e-4, "policy": "dynamic", "reason": "profile contact"}
+        "newton_relative_tolerance": 1.0e-4 if irregular else PROFILE_NEWTON_TOLERANCE,
+        "policy": "dynamic", "reason": "profile contact"}
     period = SolverSettings().output_step_s if output_step_s is None else output_step_s
     ratio = period / policy["step_s"]
     assert ratio == pytest.approx(round(ratio), abs=1e-9)

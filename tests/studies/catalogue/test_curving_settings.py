@@ -1,11 +1,11 @@
-"""The ``curving`` study's solver settings (its YAML ``solver`` section) against the defaults.
+"""The ``curving`` study's solver settings (its YAML ``solver`` section: none, i.e. the step
+policy of vehicle_models.solver_settings.case_step_policy) against the defaults.
 
 Convergence check: the same run with the dynamic cases' default step and Newton tolerance
-(2 ms, 1e-4, given explicitly: without a step the policy of
-vehicle_models.solver_settings.case_step_policy gives this smooth curving case the study's
-settings) and with the study's coarser ones; the quasi-static curving values the study
-reports must not move beyond the accuracy the other tests ask of them. A second run of one
-formulation, no golden numbers.
+(2 ms, 1e-4, given explicitly) and with the study's coarser ones (the policy: 5 ms at 100 km/h,
+10 ms at 60 km/h, Newton 1e-3); the quasi-static curving values the study reports must not
+move beyond the accuracy the other tests ask of them. A second run of one formulation, no
+golden numbers.
 """
 
 import numpy as np
@@ -15,15 +15,18 @@ import studies
 from studies.catalogue.curving import study_cases
 from studies.parameters import ParameterError
 from studies.registry import load_study_config, study_solver_options
+from vehicle_models.solver_settings import (QUASI_STATIC_LONG_STEP_S,
+                                            QUASI_STATIC_NEWTON_TOLERANCE, QUASI_STATIC_STEP_S)
 
 
 @pytest.fixture(scope="module")
 def runs():
     options = study_solver_options(load_study_config("curving"), "curving")
-    assert options["step_s"] > 2.0e-3  # coarser than the default
-    return {name: studies.simulate("uz_highspeed_2axle", "curve_R350_h150", speed_kmh=100.0,
+    runs = {name: studies.simulate("uz_highspeed_2axle", "curve_R350_h150", speed_kmh=100.0,
                                    duration_s=20.0, **opts)
             for name, opts in (("default", {"step_s": 2.0e-3}), ("curving", options))}
+    assert runs["curving"].summary["step_policy"]["step_s"] == QUASI_STATIC_STEP_S
+    return runs
 
 
 def test_curving_settings_keep_the_steady_curving_values(runs):
@@ -43,6 +46,28 @@ def test_curving_settings_keep_the_steady_curving_values(runs):
     assert fast.summary["max_flange_force_N"] == pytest.approx(
         ref.summary["max_flange_force_N"], rel=2e-3)
     assert fast.summary["max_Y_over_Q"] == pytest.approx(ref.summary["max_Y_over_Q"], rel=3e-2)
+
+
+@pytest.mark.slow
+def test_long_step_at_60_kmh_keeps_the_steady_curving_values():
+    """At 60 km/h the policy's 10 ms step (Newton 1e-3) against 2 ms / 1e-4, to the middle of
+    the R = 350 m curve (26 s): the steady means of the leading wheelset's lateral
+    displacement, yaw, outer wheel load and flange force within 0.1 % and the peak flange
+    force and Y/Q within 1 % (measured against 1 ms / 1e-6: within 0.002 %)."""
+    options = study_solver_options(load_study_config("curving"), "curving")
+    runs = {name: studies.simulate("uz_highspeed_2axle", "curve_R350_h150", speed_kmh=60.0,
+                                   duration_s=26.0, **opts)
+            for name, opts in (("default", {"step_s": 2.0e-3}), ("curving", options))}
+    ref, fast = runs["default"], runs["curving"]
+    assert fast.summary["step_policy"]["step_s"] == QUASI_STATIC_LONG_STEP_S
+    steady_ref, steady_fast = ref["t"] > 20.0, fast["t"] > 20.0  # on the circular curve
+    assert ref["track.curvature"][steady_ref].min() == pytest.approx(1.0 / 350.0)
+    for column in ("ws1.y", "ws1.yaw", "ws1.right.Q", "ws1.right.flange"):
+        a = np.mean(ref[column][steady_ref])
+        b = np.mean(fast[column][steady_fast])
+        assert b == pytest.approx(a, rel=1e-3), column
+    for key in ("max_flange_force_N", "max_Y_over_Q"):
+        assert fast.summary[key] == pytest.approx(ref.summary[key], rel=1e-2), key
 
 
 def test_curving_cases_use_the_study_settings():
@@ -69,12 +94,15 @@ def test_bad_study_solver_settings_are_parameter_errors(solver, message):
 
 @pytest.mark.parametrize("name", ["steering_wear", "rail_deflection"])
 def test_curving_run_studies_use_their_solver_settings(name):
-    """The other quasi-static curving studies carry the curving settings into every case."""
+    """The other quasi-static curving studies carry the quasi-static 5 ms / 1e-3 into every
+    case (not the policy's 10 ms below 80 km/h, which was measured on the standard vehicle
+    only, not on the steering modes of steering_wear)."""
     from studies.speed_sweeps import ConfigurationRuns
 
     config = load_study_config(name)
     options = study_solver_options(config, name)
-    assert options == load_study_config("curving")["solver"]
+    assert options == {"step_s": QUASI_STATIC_STEP_S,
+                       "newton_relative_tolerance": QUASI_STATIC_NEWTON_TOLERANCE}
     runs = ConfigurationRuns(None, "standard", vehicle=config["vehicle"],
                              track=config.get("track") or config["tracks"][0], overrides=(),
                              end_at_curve_share=config["end_at_curve_share"], options=options)
