@@ -188,8 +188,8 @@ QUASI_STATIC_MAX_SPEED_KMH = 140.0
 #: sampling period is a multiple of it; :func:`case_step_policy`).
 QUASI_STATIC_LONG_STEP_S = 1.0e-2
 #: Highest running speed [km/h] at which a quasi-static case takes
-#: :data:`QUASI_STATIC_LONG_STEP_S` (validated at 40-80 km/h on R = 350 m and 650 m).
-QUASI_STATIC_LONG_STEP_MAX_KMH = 80.0
+#: :data:`QUASI_STATIC_LONG_STEP_S` (validated at 40 and 60 km/h on R = 350 m and 650 m).
+QUASI_STATIC_LONG_STEP_MAX_KMH = 60.0
 
 #: Largest step of a run with the profile contact [s] (:func:`case_step_policy`).
 PROFILE_STEP_S = 1.25e-3
@@ -246,10 +246,11 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
     peak flange force and Y/Q within 0.04 % (``benchmarks/reference_case.py``; the issue
     asks 0.1 % and 1 %); at 140 km/h the steady means within 0.006 %, the peak flange force
     within 0.03 % and the peak Y/Q (a transient) within 0.91 %. A 10 ms step kept the
-    steady means too but moved that peak Y/Q by 3.6 % at 140 km/h and by 0.80 % at 100 km/h;
-    at 40, 60 and 80 km/h on R = 350 m and at 40 and 80 km/h on R = 650 m (each run to 3/4
-    of the circular curve) 10 ms kept the steady means within 0.004 %, the peak flange
-    force within 0.12 % and the peak Y/Q within 0.08 %, hence 10 ms up to 80 km/h. The
+    steady means too but moved that peak Y/Q by 3.6 % at 140 km/h and by 0.80 % at 100 km/h
+    (runs to 3/4 of the circular curve), and over the whole track (the curve exit included)
+    by 1.72 % at 80 km/h and 0.83 % at 70 km/h on R = 350 m; at 40 and 60 km/h on R = 350 m
+    and 650 m over the whole track it kept the steady means within 0.003 %, the peak flange
+    force within 0.05 % and the peak Y/Q within 0.27 %, hence 10 ms up to 60 km/h. The
     profile contact is
     not quasi-static in that sense: on ``manchester_vehicle1`` with S1002 / UIC60 on
     ``curve_R600_h150_1435`` at 120 km/h the same settings moved the steady flange force by

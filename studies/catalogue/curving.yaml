@@ -20,9 +20,9 @@ profile_cases:
 end_at_curve_share: 0.75
 # Numerical settings of every run (vehicle_models.SolverSettings fields, not physics): none,
 # so that each case takes the step policy (vehicle_models.solver_settings.case_step_policy):
-# for this smooth quasi-static curving a 10 ms step up to 80 km/h and 5 ms above, with
+# for this smooth quasi-static curving a 10 ms step up to 60 km/h and 5 ms above, with
 # Newton's relative tolerance 1e-3. Measured against 1 ms / Newton 1e-6 runs (the policy's
 # docstring; tests/studies/catalogue/test_curving_settings.py, benchmarks/reference_case.py):
-# the steady curving values within 0.012 %, the peaks within 0.12 % (Y/Q 0.91 % at 140 km/h).
+# the steady curving values within 0.012 %, the peaks within 0.27 % (Y/Q 0.91 % at 140 km/h).
 # The curving-run studies steering_wear and rail_deflection give the 5 ms explicitly.
 solver: {}

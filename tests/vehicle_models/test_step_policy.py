@@ -2,7 +2,7 @@
 
 Requirement (issue 15): a run given neither a step nor a Newton tolerance takes the quasi-static
 settings only when nothing in the case acts faster than the vehicle's response to the
-alignment (10 ms up to 80 km/h, 5 ms above); each dynamic property alone must fall back to the
+alignment (10 ms up to 60 km/h, 5 ms above); each dynamic property alone must fall back to the
 2 ms default, the profile contact to its own 1.25 ms and rail-joint dips to 1 ms (less when the
 sampling period is no multiple of it). The accuracy of
 the quasi-static settings is measured by benchmarks/reference_case.py against a 1 ms /
@@ -37,15 +37,16 @@ def test_smooth_curving_case_is_quasi_static(case, output_step_s):
 
 
 @pytest.mark.parametrize("speed_kmh, output_step_s, step_s", [
-    (40.0, None, QUASI_STATIC_LONG_STEP_S), (80.0, 0.01, QUASI_STATIC_LONG_STEP_S),
-    (80.0, 0.05, QUASI_STATIC_LONG_STEP_S), (80.0, 0.005, QUASI_STATIC_STEP_S),
-    (80.0, 0.015, QUASI_STATIC_STEP_S), (81.0, None, QUASI_STATIC_STEP_S)])
+    (40.0, None, QUASI_STATIC_LONG_STEP_S), (60.0, 0.01, QUASI_STATIC_LONG_STEP_S),
+    (60.0, 0.05, QUASI_STATIC_LONG_STEP_S), (60.0, 0.005, QUASI_STATIC_STEP_S),
+    (60.0, 0.015, QUASI_STATIC_STEP_S), (61.0, None, QUASI_STATIC_STEP_S)])
 def test_slow_smooth_curving_takes_the_long_step(case, speed_kmh, output_step_s, step_s):
-    """Up to 80 km/h the quasi-static step is 10 ms when the sampling period is a multiple
-    of it (measured against 1 ms / 1e-6 runs at 40-80 km/h, see case_step_policy: steady
-    means within 0.004 %, peaks within 0.12 %; at 100 km/h its peak Y/Q moved by 0.8 %)."""
+    """Up to 60 km/h the quasi-static step is 10 ms when the sampling period is a multiple
+    of it (measured against 1 ms / 1e-6 runs over the whole track at 40 and 60 km/h, see
+    case_step_policy: steady means within 0.003 %, peaks within 0.27 %; at 80 km/h its
+    peak Y/Q moved by 1.7 %)."""
     veh, trk = case
-    assert QUASI_STATIC_LONG_STEP_MAX_KMH == 80.0
+    assert QUASI_STATIC_LONG_STEP_MAX_KMH == 60.0
     policy = case_step_policy(veh, trk, speed_kmh=speed_kmh, initial_lateral_m=0.0,
                               output_step_s=output_step_s)
     assert policy == {"step_s": step_s,
