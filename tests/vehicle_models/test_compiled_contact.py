@@ -103,11 +103,13 @@ def test_generic_coupling_runs_as_the_connectors():
     from the nodes' coordinates (:func:`vehicle_models.joint_frames.node_joint_inputs`,
     :func:`node_generalised_load`), and one connector per wheelset (Exudyn's own joint
     kinematics) run the same 4 s in flange contact on the R = 350 m curve to rounding: every
-    wheelset's and the body's lateral displacement [m] and yaw or roll [rad] within 1e-10
-    (measured: 8e-12), the flange forces within 1e-8 of their largest value (measured:
-    7e-10)."""
+    wheelset's and the body's lateral displacement [m] and yaw or roll [rad] within 1e-10,
+    the flange forces within 1e-8 of their largest value (measured 2e-12 m and 1.1e-10),
+    Newton converged tightly (1e-6) so that where its iteration stops does not decide the
+    difference."""
     runs = {c: studies.simulate("uz_highspeed_2axle", "curve_R350_h150", speed_kmh=100.0,
-                                duration_s=4.0, initial_station_m=150.0, contact_coupling=c)
+                                duration_s=4.0, initial_station_m=150.0, contact_coupling=c,
+                                step_s=5.0e-3, newton_relative_tolerance=1.0e-6)
             for c in ("generic", "connectors")}
     generic, connectors = runs["generic"], runs["connectors"]
     assert generic.summary["contact_coupling"] == "generic"

@@ -19,6 +19,8 @@ from vehicle_models.layout import GRAVITY
 from vehicle_models.recording import timeseries
 
 SPEED = 100.0 / 3.6
+#: The profile contact's step with a tight Newton tolerance (two formulations compared).
+TIGHT_NEWTON = {"step_s": 1.25e-3, "newton_relative_tolerance": 1.0e-6}
 
 
 @pytest.fixture(scope="module")
@@ -135,12 +137,14 @@ def test_generic_coupling_runs_as_the_connectors_on_profiles():
     (``tests/vehicle_models/test_compiled_contact.py``): the profile contacts in one generic
     object and one connector per wheelset run the same 1.5 s in flange contact on the
     R = 600 m curve to rounding (displacements and yaw within 1e-10, flange forces within
-    1e-8 of their largest value)."""
+    1e-8 of their largest value; measured 2e-13 and 1.5e-10), Newton converged tightly so
+    that where its iteration stops does not decide the difference."""
     import studies
 
     runs = {c: studies.simulate("manchester_vehicle1", "curve_R600_h150_1435",
                                 speed_kmh=120.0, duration_s=1.5, initial_station_m=150.0,
-                                contact_coupling=c) for c in ("generic", "connectors")}
+                                contact_coupling=c, **TIGHT_NEWTON)
+            for c in ("generic", "connectors")}
     generic, connectors = runs["generic"], runs["connectors"]
     assert generic.summary["contact_coupling"] == "generic"
     assert connectors.summary["contact_coupling"] == "connectors"
