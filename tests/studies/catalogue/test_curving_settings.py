@@ -95,7 +95,7 @@ def test_bad_study_solver_settings_are_parameter_errors(solver, message):
 @pytest.mark.parametrize("name", ["steering_wear", "rail_deflection"])
 def test_curving_run_studies_use_their_solver_settings(name):
     """The other quasi-static curving studies carry the quasi-static 5 ms / 1e-3 into every
-    case (not the policy's 10 ms below 80 km/h, which was measured on the standard vehicle
+    case (not the policy's 10 ms up to 60 km/h, which was measured on the standard vehicle
     only, not on the steering modes of steering_wear)."""
     from studies.speed_sweeps import ConfigurationRuns
 
