@@ -25,6 +25,8 @@ import copy
 import math
 from collections.abc import Callable
 
+from contact.ops import sparse_matvec
+
 _ACTIVE: list = []  # the current tracer (a stack of one)
 
 
@@ -242,20 +244,7 @@ class TraceOps:
     def norm(v):
         return TraceOps.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
 
-    @staticmethod
-    def matvec(rows, v):
-        out = []
-        for row in rows:
-            acc = 0.0
-            started = False
-            for a, b in zip(row, v):
-                if isinstance(a, float) and a == 0.0:
-                    continue  # a structural zero of the rows
-                term = a * b
-                acc = term if not started else acc + term
-                started = True
-            out.append(acc)
-        return tuple(out)
+    matvec = staticmethod(sparse_matvec)
 
 
 #: The tracing backend.

@@ -92,6 +92,24 @@ class FloatOps:
         return tuple([sum([a * b for a, b in zip(row, v)]) for row in rows])
 
 
+def sparse_matvec(rows, v) -> tuple:
+    """``rows`` times ``v`` without the terms of the rows' float zeros (structural zeros of a
+    rotation known when a law is built: no operation is traced or recorded for them); the
+    same floats as the full sums for finite ``v``, and 0.0 for a row of zeros."""
+    out = []
+    for row in rows:
+        acc = 0.0
+        started = False
+        for a, b in zip(row, v):
+            if isinstance(a, float) and a == 0.0:
+                continue  # a structural zero of the rows
+            term = a * b
+            acc = term if not started else acc + term
+            started = True
+        out.append(acc)
+    return tuple(out)
+
+
 class _Namespace:
     """The attributes of an ops class as instance attributes (faster look-up)."""
 

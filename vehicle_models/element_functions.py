@@ -25,7 +25,7 @@ import math
 
 import exudyn as exu
 
-from contact.ops import FLOAT
+from contact.ops import FLOAT, sparse_matvec
 from track.alignment_tables import CURRENT_STATION, PREDICTED_STATION
 from vehicle_models.suspension_laws import (bump_stop_force, dry_friction_force,
                                             linear_stop_force, preload_force)
@@ -78,44 +78,26 @@ def tangential_law(joint_rows: tuple, magnitude, fed, ops=FLOAT):
     are the fed ones carried by ``xi = (p - origin) . tangent``: ``s = s_fed + xi``, tangent
     ``t + xi dt/ds`` (first order, as :func:`contact.wheelset.frame_ahead`).
     """
-    g = joint_rows
-    # the joint force is -g^T (f tx, f ty, 0) = f u: u's entries skip the zero entries of g
-    # (a recorded expression is a tree without shared nodes: every term, and every use of a
-    # value, is evaluated again: so the speed driver's tree is 4 times smaller)
-    rows_x, rows_y = _terms(g[0:3]), _terms(g[3:6])
-    axis = tuple(_terms((-g[j], -g[3 + j])) for j in range(3))
+    # the horizontal rows of g, and the joint force -g^T (f tx, f ty, 0) = f u; products
+    # with the zero entries of g are skipped (sparse_matvec: a recorded expression is a tree
+    # without shared nodes, every term and every use of a value is evaluated again, so the
+    # speed driver's tree is 4 times smaller)
+    rows = (tuple(joint_rows[0:3]), tuple(joint_rows[3:6]))
+    axis = tuple((-joint_rows[j], -joint_rows[3 + j]) for j in range(3))
 
     def tangential(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity,
                    k, c, rotJ0, rotJ1, offset):
-        px, py = _combine(rows_x, displacement), _combine(rows_y, displacement)
-        vx, vy = _combine(rows_x, velocity), _combine(rows_y, velocity)
+        px, py = sparse_matvec(rows, [displacement[i] for i in range(3)])
+        vx, vy = sparse_matvec(rows, [velocity[i] for i in range(3)])
         xi = (px - fed[0]) * fed[2] + (py - fed[1]) * fed[3]
         tx, ty = fed[2] + xi * fed[5], fed[3] + xi * fed[6]
         f = magnitude(t, fed[4] + xi, vx * tx + vy * ty)
-        u = [_combine(a, (tx, ty)) for a in axis]
+        u = sparse_matvec(axis, (tx, ty))
         if ops.symbolic:  # one evaluation of f for the whole vector
             return f * ops.vector(*u, 0.0, 0.0, 0.0)
         return [f * u[0], f * u[1], f * u[2], 0.0, 0.0, 0.0]
 
     return tangential
-
-
-def _terms(coefficients) -> tuple[tuple[int, float], ...]:
-    """The nonzero ``coefficients`` with their indices (float constants known when a law is
-    built)."""
-    return tuple((k, float(a)) for k, a in enumerate(coefficients) if a != 0.0)
-
-
-def _combine(terms, x):
-    """``sum a x[k]`` over :func:`_terms` ``(k, a)``; 0.0 for none (the same floats as the
-    full sum for finite ``x``: the skipped products are zeros)."""
-    if not terms:
-        return 0.0
-    (k, a), *rest = terms
-    total = a * x[k]
-    for k, a in rest:
-        total = total + a * x[k]
-    return total
 
 
 class TangentialFeed:
