@@ -128,7 +128,8 @@ def simulate(vehicle: str | os.PathLike | Mapping, track: str | os.PathLike | Ma
         ``spectral_radius``, ``progress``, ...). Given neither ``step_s`` nor
         ``newton_relative_tolerance``, both are chosen from the case
         (:func:`vehicle_models.solver_settings.case_step_policy`: 5 ms and 1e-3 for a smooth
-        quasi-static case, 1.25 ms and 1e-4 with the profile contact, 1 ms and 1e-4 over
+        quasi-static case, 1.25 ms and 1e-3 with the profile contact (1e-4 with anything
+        else dynamic), 1 ms and 1e-4 over
         rail-joint dips, 2 ms and 1e-4 otherwise); ``summary["step_policy"]`` records the
         choice (``step_s``, ``newton_relative_tolerance``, ``policy``: ``quasi_static``,
         ``dynamic`` or ``given``, and the ``reason`` of a dynamic one).
@@ -206,6 +207,7 @@ def simulate(vehicle: str | os.PathLike | Mapping, track: str | os.PathLike | Ma
         "step_policy": step_policy,
         "contact_machine_code": contact_code(model),
         "contact_coupling": model.contact_coupling,
+        "pre_step_code": model.pre_step_code,
         "parameters": {"vehicle": veh, "track": trk, "solver": solver.as_dict()},
     }
     summary.update(summary_indicators(table, static_wheel_load=model.layout.static_wheel_load))

@@ -43,7 +43,9 @@ from vehicle_models.body_graphics import car_body_graphics, frame_graphics, whee
 from vehicle_models.contact_kinds import contact_kind
 from vehicle_models.joint_frames import AXLE_TO_JOINT_Z, joint_load, joint_state
 from vehicle_models.layout import GRAVITY, Layout, vehicle_layout
+from vehicle_models.pre_step_kernels import DERAILED, NOT_FINITE
 from vehicle_models.solver_settings import SolverSettings
+from vehicle_models.step_feed import step_feed
 from vehicle_models.initial_state import InitialState
 from vehicle_models.element_functions import (FEED_SIZE, TangentialFeed, axlebox_stop_law,
                                               secondary_lateral_law, tangential_law)
@@ -229,6 +231,9 @@ class VehicleModel:
         self.element_recordings: list[dict] = []
         self._position_indices: list[int] = []  # ODE2 index of each wheelset node (Assemble)
         self._position_references: list[list[float]] = []  # their reference positions
+        #: the PreStep's machine-code feed (:func:`vehicle_models.step_feed.step_feed`; None
+        #: until the first step, False when the Python path runs)
+        self._step_feed = None
         try:
             supports = track_support_parameters(track)
         except ValueError as err:
@@ -748,6 +753,12 @@ class VehicleModel:
             return joint_angle
         return self.speed * t / self.contact.rolling_radius
 
+    @property
+    def pre_step_code(self) -> str:
+        """How the PreStep fed the last run: ``"numba"`` (one machine-code call per step,
+        :mod:`vehicle_models.step_feed`) or ``"python"``."""
+        return "numba" if self._step_feed else "python"
+
     def spin_angle(self, rotation) -> float:
         """Spin angle [rad] of a wheelset about its axle from its global rotation matrix.
 
@@ -819,14 +830,22 @@ class VehicleModel:
         # all wheelset centres from one read of the coordinates (each GetNodeOutput allocates
         # an array, and Exudyn warns of allocations in every step from 10 per step on)
         current = mbs.systemData.GetODE2Coordinates()
+        fast = self._step_feed
+        if fast is None:  # the first step: machine code for the feed when it covers the case
+            fast = self._step_feed = step_feed(self) or False
+        if fast:
+            code, index, value = fast.run(current, mbs.systemData.GetODE2Coordinates_t())
+            if code == NOT_FINITE:
+                return self._diverged(t, index)
+            if code == DERAILED:
+                return self._derailed(t, index, value)
+            return True
         positions = []
         for i, ref in zip(self._position_indices, self._position_references):
             q = current[i:i + 3].tolist()  # floats, not numpy's (several times slower)
             p = [q[0] + ref[0], q[1] + ref[1], q[2] + ref[2]]
             if not math.isfinite(p[0] + p[1] + p[2]):  # a nan or inf stays in the sum
-                name = self.wheelset_names[len(positions)]
-                state.status, state.stop_time, state.cause = "diverged", t, f"{name}: not finite"
-                return False
+                return self._diverged(t, len(positions))
             positions.append(p)
         kind, tangential = self.contact_kind, self.tangential_feed
         fed = kind.fed
@@ -860,12 +879,25 @@ class VehicleModel:
         limit = self.contact.flange_clearance + self.solver.derailment_lateral_m
         for index, y in enumerate(offsets):
             if abs(y) > limit:
-                name = self.wheelset_names[index]
-                state.status, state.stop_time = "derailed", t
-                state.cause = (f"{name} lateral displacement {y * 1e3:.1f} mm exceeds flange "
-                               f"clearance + {self.solver.derailment_lateral_m * 1e3:.0f} mm")
-                return False
+                return self._derailed(t, index, y)
         return True
+
+    def _diverged(self, t: float, index: int) -> bool:
+        """PreStep: wheelset ``index``'s centre is not finite at ``t`` [s]; stops the run."""
+        state = self.state
+        state.status, state.stop_time = "diverged", t
+        state.cause = f"{self.wheelset_names[index]}: not finite"
+        return False
+
+    def _derailed(self, t: float, index: int, y: float) -> bool:
+        """PreStep: wheelset ``index``'s lateral offset ``y`` [m] exceeds the flange clearance
+        and the derailment margin at ``t`` [s]; stops the run."""
+        state = self.state
+        state.status, state.stop_time = "derailed", t
+        state.cause = (f"{self.wheelset_names[index]} lateral displacement {y * 1e3:.1f} mm "
+                       f"exceeds flange clearance + {self.solver.derailment_lateral_m * 1e3:.0f}"
+                       f" mm")
+        return False
 
     # ------------------------------------------------------------------ solving
     def simulation_settings(self, duration: float) -> exu.SimulationSettings:

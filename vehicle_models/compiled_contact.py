@@ -193,6 +193,9 @@ class CompiledContacts:
         self.model = model
         self.step = model.solver.step_s
         self.feeds: list[np.ndarray] = []  # float64, updated in place (joint_connector)
+        #: the generic object's track feeds, one row per wheelset (``self.feeds`` its rows;
+        #: None with connectors)
+        self.feed_rows: np.ndarray | None = None
         self.functions: list = []  # the connector user functions, per wheelset
         self.laws: list = []  # the traced (or machine-code) laws they call, per wheelset
 
@@ -254,7 +257,7 @@ class CompiledContacts:
     def _feed_arrays(self, count: int) -> tuple[np.ndarray, ...]:
         """The feed arrays of :meth:`generalised` (one row per wheelset; ``self.feeds`` their
         rows), fed at the wheelsets' initial stations."""
-        rows = np.zeros((count, len(_FEED_INPUTS)))
+        rows = self.feed_rows = np.zeros((count, len(_FEED_INPUTS)))
         self.feeds = [rows[i] for i in range(count)]
         for index in range(count):
             self._feed(index, self.model.state.stations[index])

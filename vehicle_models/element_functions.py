@@ -138,6 +138,17 @@ class TangentialFeed:
                 i = mbs.GetNodeODE2Index(node)
                 self._located[k] = (i, reference[i:i + 3].tolist())
 
+    def located(self) -> list[tuple[int, list, int, object]] | None:
+        """Per element its node's ODE2 index, the node's reference position [m], the element's
+        slot in ``state.stations`` and its fed values (after :meth:`locate`), for a PreStep
+        that reads the points itself (:class:`vehicle_models.step_feed.StepFeed`); None when
+        an element's marker is offset from its body's reference point (read by
+        ``GetMarkerOutput``, :meth:`points`)."""
+        if any(located is None for located in self._located):
+            return None
+        return [(*located, index, fed)
+                for (_, index, fed), located in zip(self.elements, self._located)]
+
     def values(self, station: float) -> list[float]:
         """The fed values at ``station`` [m] (see :data:`FEED_SIZE`)."""
         (x, y, _), (tx, ty, _), _, _ = self.alignment.frame(station)

@@ -245,7 +245,7 @@ def _python_packed(fn, packed):
     return fn if packed is None else packed_arguments(fn, *packed)
 
 
-def native_module(module, functions: tuple[str, ...]):
+def native_module(module, functions: tuple[str, ...], *, linked: dict | None = None):
     """The pure-Python ``module``'s ``functions`` compiled together to machine code.
 
     ``module`` (e.g. :mod:`track.alignment_tables`) holds plain functions of floats, tuples
@@ -254,6 +254,13 @@ def native_module(module, functions: tuple[str, ...]):
     fast-math, numpy's error model, cached on disk), so that they call each other's machine
     code. Compiling happens at the first call of a function (seconds, once per machine; then
     loaded from disk in milliseconds).
+
+    ``linked``: names the module imports from other modules, each with the machine code of
+    that function (a function of another :func:`native_module`), which the copy calls
+    instead (:mod:`vehicle_models.pre_step_kernels`). Their modules' names, which carry the
+    hash of their source, are part of the copy's source, so that a changed callee gives a
+    new copy (numba's disk cache does not follow the functions a function calls). Without
+    machine code for every linked function the module itself is returned, as without numba.
 
     Returns
     -------
@@ -269,11 +276,19 @@ def native_module(module, functions: tuple[str, ...]):
         import numba
     except ImportError:
         return _fallback_module(module, "numba is not installed")
+    linked = dict(linked or {})
+    if not all(getattr(fn, "py_func", None) is not None for fn in linked.values()):
+        return _fallback_module(module, "a linked function has no machine code")
     try:
         text = inspect.getsource(module)
+        if linked:
+            text += "\n# linked: " + ", ".join(
+                f"{name}={fn.py_func.__module__}" for name, fn in sorted(linked.items())) + "\n"
         prefix = module.__name__.rpartition(".")[2]
         copy = _cached_module(numba, text, prefix)
         if not getattr(copy, "machine_code", False):
+            for name, fn in linked.items():
+                setattr(copy, name, fn)
             for name in functions:
                 setattr(copy, name, numba.njit(**JIT_OPTIONS)(getattr(copy, name)))
             copy.machine_code = True

@@ -77,9 +77,7 @@ class TrackAhead:
             self._kernel(self._tables, points, self.step, stations, rows)
         for row, point, station in zip(rows, points, stations):
             if row[CURRENT_STATION] != row[CURRENT_STATION]:
-                raise RuntimeError(
-                    f"Alignment.project did not converge for point ({point[0]}, {point[1]}) "
-                    f"from station {station}")
+                raise projection_error(point, station)
         return rows
 
     def grouped_rows(self, groups: list) -> list:
@@ -96,6 +94,13 @@ class TrackAhead:
         return [rows[start:end] for start, end in zip([0, *ends[:-1]], ends)]
 
 
+def projection_error(point, station: float) -> RuntimeError:
+    """The error of a projection of ``point`` (x, y, ... [m]) from ``station`` [m] that did
+    not converge (as :meth:`track.Alignment.project`)."""
+    return RuntimeError(f"Alignment.project did not converge for point ({point[0]}, "
+                        f"{point[1]}) from station {station}")
+
+
 def track_ahead(model) -> TrackAhead:
     """The model's :class:`TrackAhead` (created on first use, one per model)."""
     ahead = model.__dict__.get("track_ahead")
@@ -105,4 +110,4 @@ def track_ahead(model) -> TrackAhead:
     return ahead
 
 
-__all__ = ["KERNELS", "TrackAhead", "alignment_kernels", "track_ahead"]
+__all__ = ["KERNELS", "TrackAhead", "alignment_kernels", "projection_error", "track_ahead"]

@@ -156,3 +156,20 @@ def test_packed_arguments_give_the_floats_of_the_flat_call(monkeypatch, tmp_path
     kept = native(fn, packed=(1, (3, 2)))
     assert native_code.code_of(kept) == f"python: {NATIVE_ENV}=0"
     assert tuple(kept(flat[0], *arrays, flat[6])) == reference
+
+
+def test_a_module_linked_to_python_functions_stays_python(monkeypatch):
+    """``native_module`` with a linked function that has no machine code returns the module's
+    own functions and says why (the PreStep then runs its Python path)."""
+    pytest.importorskip("numba")
+    from track import alignment_tables
+    from vehicle_models import pre_step_kernels
+    from vehicle_models.native_code import code_of, native_module
+    from vehicle_models.step_feed import KERNELS
+
+    monkeypatch.setenv(NATIVE_ENV, "1")
+    module = native_module(pre_step_kernels, KERNELS,
+                           linked={"predicted_frames": alignment_tables.predicted_frames})
+    assert not getattr(module, "machine_code", False)
+    assert code_of(module) == "python: a linked function has no machine code"
+    assert module.conical_step is pre_step_kernels.conical_step

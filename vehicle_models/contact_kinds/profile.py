@@ -138,6 +138,8 @@ class ProfileContactKind(CompiledContacts):
         #: height of a wheelset centre above the rail tops, rigid and centred [m]
         self.rest_height = self.profile.rigid_height(0.0)
         self.profile_feeds: list[np.ndarray] = []  # float64, updated in place
+        #: the generic object's table feeds, one row per wheelset (None with connectors)
+        self.profile_rows: np.ndarray | None = None
 
     def _shifts(self, index: int, position) -> list[float]:
         """The lateral shifts ``[left, right]`` [m] of wheelset ``index``'s wheels relative
@@ -172,7 +174,7 @@ class ProfileContactKind(CompiledContacts):
         """The track feed rows (:meth:`CompiledContacts._feed_arrays`) and the profile table
         feed rows, fed at the initial stations and lateral positions."""
         rows = super()._feed_arrays(count)
-        profile_rows = np.zeros((count, 2 * WHEEL_FEED_SIZE))
+        profile_rows = self.profile_rows = np.zeros((count, 2 * WHEEL_FEED_SIZE))
         self.profile_feeds = [profile_rows[i] for i in range(count)]
         for index in range(count):
             self._initial_profile_feed(index)

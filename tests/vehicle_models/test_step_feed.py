@@ -1,0 +1,93 @@
+"""The PreStep feed in one machine-code call (vehicle_models.step_feed,
+vehicle_models.pre_step_kernels).
+
+Reference: the PreStep's Python path (``VehicleModel._pre_step`` with ``step_feed`` giving
+None), a second implementation of the same arithmetic through the Python track-ahead rows,
+the contact kinds' ``update`` and ``TangentialFeed.feed``: the two runs must give the same
+time series bit for bit, and the same status, stop time and cause when a run stops.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import studies
+import vehicle_models.assembly as assembly
+from vehicle_models import pre_step_kernels
+
+pytest.importorskip("numba")
+
+#: Cases the machine-code feed covers: the conical compiled contact with the speed driver's
+#: tangential feed, and the profile contact; both started centred in the transition curve, so
+#: that the first steps throw the leading wheelset onto its flange (feeds far from steady).
+CASES = {
+    "conical": ("uz_highspeed_2axle", "curve_R350_h150", 100.0, 90.0),
+    "profile": ("manchester_vehicle1", "curve_R600_h150_1435", 120.0, 90.0),
+}
+
+
+def _run(monkeypatch, case: str, *, python: bool, duration_s: float = 0.3, **options):
+    vehicle, track, speed, station = CASES[case]
+    with monkeypatch.context() as patch:
+        if python:
+            patch.setattr(assembly, "step_feed", lambda model: None)
+        return studies.simulate(vehicle, track, speed_kmh=speed, duration_s=duration_s,
+                                initial_station_m=station, initial_state="centred",
+                                progress=False, **options)
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_machine_code_feed_runs_as_the_python_feed_bit_for_bit(monkeypatch, case):
+    fast = _run(monkeypatch, case, python=False)
+    slow = _run(monkeypatch, case, python=True)
+    assert fast.summary["pre_step_code"] == "numba"
+    assert slow.summary["pre_step_code"] == "python"
+    assert fast.status == slow.status == "ok"
+    assert max(fast[f"ws1.{side}.flange"].max() for side in ("left", "right")) > 1.0e3
+    assert list(fast.timeseries) == list(slow.timeseries)
+    for column in fast.timeseries:
+        np.testing.assert_array_equal(fast[column], slow[column], err_msg=column)
+
+
+def test_a_derailment_stops_both_paths_alike(monkeypatch):
+    """The leading wheelset's flange contact moves it more than 0.1 mm past the flange
+    clearance (rail push-out and contact compliance): with that margin both paths stop at the
+    same step with the same cause."""
+    options = {"derailment_lateral_m": 1.0e-4}
+    fast = _run(monkeypatch, "conical", python=False, **options)
+    slow = _run(monkeypatch, "conical", python=True, **options)
+    assert fast.status == slow.status == "derailed"
+    assert fast.summary["stop_time_s"] == slow.summary["stop_time_s"]
+    assert fast.summary["cause"] == slow.summary["cause"]
+    assert "exceeds flange clearance" in fast.summary["cause"]
+
+
+def _kernel_arguments(q):
+    """One wheelset on a straight alignment along x (from the machine code's own tables),
+    no tangential element: the arguments of ``conical_step``."""
+    from track import Alignment
+
+    alignment = Alignment([{"type": "straight", "length": 100.0}], 1.5)
+    n = 1
+    return (alignment.tables(arrays=True), q, np.zeros_like(q), np.array([0]),
+            np.array([[10.0, 0.0, 0.5]]), np.zeros(0, dtype=np.int64), np.zeros((0, 3)),
+            np.zeros(0, dtype=np.int64), 0.002, np.array([10.0]), np.zeros((n, 6)),
+            np.zeros(n), np.zeros((n, 24)), np.zeros((n, 33)), np.zeros((0, 7)))
+
+
+@pytest.mark.parametrize("y, limit, expected", [(0.004, 0.01, pre_step_kernels.OK),
+                                                (0.012, 0.01, pre_step_kernels.DERAILED),
+                                                (-0.012, 0.01, pre_step_kernels.DERAILED)])
+def test_kernel_status_of_a_wheelset_on_straight_track(y, limit, expected):
+    """On a straight along x the lateral offset of a centre at ``y`` is ``y`` exactly; the
+    kernel (in Python here) reports a derailment past ``limit`` with that offset, and a
+    non-finite centre."""
+    q = np.array([0.0, y, 0.0, 0.0, 0.0, 0.0])
+    code, index, value = pre_step_kernels.conical_step(*_kernel_arguments(q), limit)
+    assert code == expected
+    if expected == pre_step_kernels.DERAILED:
+        assert (index, value) == (0, pytest.approx(y, abs=1e-15))
+    q[1] = np.nan
+    code, index, _ = pre_step_kernels.conical_step(*_kernel_arguments(q), limit)
+    assert (code, index) == (pre_step_kernels.NOT_FINITE, 0)

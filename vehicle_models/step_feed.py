@@ -1,0 +1,135 @@
+"""The PreStep feed of a vehicle model in one machine-code call per step.
+
+:class:`StepFeed` runs :func:`vehicle_models.pre_step_kernels.conical_step` or
+:func:`~vehicle_models.pre_step_kernels.profile_step` (compiled with the track-ahead and
+profile-feed kernels they call) on the ODE2 coordinates the PreStep reads: the wheelsets' and
+the tangential elements' track, the contacts' feeds and the derailment check, the same floats
+as the PreStep's Python path (:meth:`vehicle_models.assembly.VehicleModel._pre_step`), which
+stays for every case it does not cover (:func:`step_feed`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from contact import profile_feed
+from contact.profile_wheelset import PATCH_FEED, PATCHES
+from track.alignment_tables import ROW_SIZE
+from vehicle_models import pre_step_kernels
+from vehicle_models.compiled_contact import CompiledContacts
+from vehicle_models.native_code import native_module
+from vehicle_models.track_ahead import alignment_kernels, projection_error
+
+#: The functions of :mod:`vehicle_models.pre_step_kernels` compiled together.
+KERNELS = ("_point", "_track_rows", "_derailment", "conical_step", "profile_step")
+
+
+def step_kernels():
+    """:mod:`vehicle_models.pre_step_kernels` as machine code, linked to the machine code of
+    :func:`track.alignment_tables.predicted_frames` and
+    :func:`contact.profile_feed.wheelset_feeds`; None without machine code."""
+    from vehicle_models.contact_kinds.profile import FEED_KERNELS
+
+    align = alignment_kernels()
+    feeds = native_module(profile_feed, FEED_KERNELS)
+    if not (getattr(align, "machine_code", False) and getattr(feeds, "machine_code", False)):
+        return None
+    kernels = native_module(pre_step_kernels, KERNELS,
+                            linked={"predicted_frames": align.predicted_frames,
+                                    "wheelset_feeds": feeds.wheelset_feeds})
+    return kernels if getattr(kernels, "machine_code", False) else None
+
+
+def step_feed(model) -> StepFeed | None:
+    """The model's :class:`StepFeed` (after ``mbs.Assemble()``), or None when the PreStep's
+    Python path is to run: no machine code, contacts not in one generic object
+    (``contact_coupling``), a symbolic contact, rail irregularities (fed per wheelset in
+    Python), a tangential element read by ``GetMarkerOutput`` (an offset marker: the
+    couplers)."""
+    if model.contact_coupling != "generic" or not model.solver.machine_code:
+        return None
+    if len(model.irregularities) or model.__dict__.get("symbolic_contacts") is not None:
+        return None
+    kind = model.contact_kind
+    feeder = kind if isinstance(kind, CompiledContacts) else model.__dict__.get(
+        "compiled_contacts")
+    if feeder is None or feeder.feed_rows is None:
+        return None
+    located = model.tangential_feed.located()
+    if located is None:
+        return None
+    kernels = step_kernels()
+    if kernels is None:
+        return None
+    return StepFeed(model, feeder, located, kernels)
+
+
+class StepFeed:
+    """One machine-code call per step for the PreStep feed (see the module docstring).
+
+    Parameters
+    ----------
+    model : vehicle_models.assembly.VehicleModel
+        The assembled model.
+    feeder : vehicle_models.compiled_contact.CompiledContacts
+        Its compiled contacts in one generic object (``feed_rows``; the profile kind's
+        ``profile_rows`` too).
+    located : list
+        Its tangential elements (:meth:`vehicle_models.element_functions.TangentialFeed.
+        located`).
+    kernels : module
+        :func:`step_kernels`.
+    """
+
+    def __init__(self, model, feeder: CompiledContacts, located: list, kernels) -> None:
+        self.model = model
+        n, m = len(model.wheelset_names), len(located)
+        self.fed = [fed for *_, fed in located]
+        self.element_feeds = np.zeros((m, pre_step_kernels.ELEMENT_FEED_SIZE))
+        self.stations = np.array(model.state.stations, dtype=float)
+        self.points = np.zeros((n + m, 6))
+        self.rows = np.zeros((n + m, ROW_SIZE))
+        self.guesses = np.zeros(n + m)
+        limit = model.contact.flange_clearance + model.solver.derailment_lateral_m
+        args = (np.array(model._position_indices, dtype=np.int64),
+                np.array(model._position_references, dtype=float).reshape(n, 3),
+                np.array([i for i, *_ in located], dtype=np.int64),
+                np.array([ref for _, ref, *_ in located], dtype=float).reshape(m, 3),
+                np.array([slot for _, _, slot, _ in located], dtype=np.int64),
+                float(model.solver.step_s), self.stations, self.points, self.guesses,
+                self.rows, feeder.feed_rows, self.element_feeds, float(limit))
+        profile_rows = getattr(feeder, "profile_rows", None)
+        if profile_rows is not None:
+            args += (feeder.profile.feed_tables(arrays=True), np.zeros((n, 2)), profile_rows,
+                     PATCHES, len(PATCH_FEED))
+            self.kernel = kernels.profile_step
+        else:
+            self.kernel = kernels.conical_step
+        self.tables = model.alignment.tables(arrays=True)
+        self.args = args
+
+    def run(self, coordinates: np.ndarray, rates: np.ndarray) -> tuple[int, int, float]:
+        """Feed this step from the ODE2 ``coordinates`` and their ``rates`` (arrays at the
+        start of the step); keeps ``model.state.stations``. Returns the status
+        ``(code, index, value)`` of :mod:`vehicle_models.pre_step_kernels` (``NOT_FINITE``
+        and ``DERAILED`` for the PreStep to report).
+
+        Raises
+        ------
+        RuntimeError
+            If a projection does not converge (as the Python path,
+            :func:`vehicle_models.track_ahead.projection_error`).
+        """
+        stations = self.model.state.stations
+        self.stations[:] = stations
+        code, index, value = self.kernel(self.tables, coordinates, rates, *self.args)
+        stations[:] = self.stations.tolist()
+        if code == pre_step_kernels.NO_PROJECTION:
+            raise projection_error(self.points[index].tolist(), float(self.guesses[index]))
+        if code == pre_step_kernels.OK:
+            for fed, row in zip(self.fed[:index], self.element_feeds):
+                fed.SetVector(row.tolist())
+        return code, index, value
+
+
+__all__ = ["KERNELS", "StepFeed", "step_feed", "step_kernels"]
