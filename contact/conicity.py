@@ -40,7 +40,6 @@ from functools import lru_cache
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.optimize import brentq
 
 __all__ = ["equivalent_conicity", "METHODS"]
 
@@ -114,6 +113,8 @@ def _en15302(y, dr, f, amplitude: float) -> float:
     b_lo, b_hi = balance(lo), balance(hi)
     if b_lo > 0.0 or b_hi < 0.0:
         return math.nan  # the motion leaves the tabulated range
+    from scipy.optimize import brentq  # here: importing scipy.optimize takes 0.5 s
+
     y_max = hi if b_hi == 0.0 else (lo if b_lo == 0.0 else brentq(balance, lo, hi,
                                                                    xtol=1e-15, rtol=1e-14))
     y_min = y_max - 2.0 * amplitude

@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import math
 
-from scipy.optimize import brentq
 from scipy.special import ellipe, ellipkm1
 
 __all__ = ["hertz_contact_ellipse", "hertz_semi_axes_scaling"]
@@ -125,6 +124,8 @@ def hertz_contact_ellipse(normal_force: float, *, wheel_rolling_radius: float,
             q_lo *= 1.0e-3
             if q_lo < 1.0e-200:
                 raise ValueError(f"curvature ratio B/A = {ratio!r} is too large")
+        from scipy.optimize import brentq  # here: importing scipy.optimize takes 0.5 s
+
         q = brentq(lambda x: _curvature_ratio(x) - ratio, q_lo, 1.0, xtol=1.0e-300,
                    rtol=1.0e-15, maxiter=200)
     major = (3.0 * normal_force * _k_minus_e_over_m(q) / (2.0 * math.pi * e_star * small)) \

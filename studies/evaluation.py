@@ -41,7 +41,6 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import signal
 
 from contact.safety import nadal_limit, prudhomme_limit
 from studies.criteria import sliding_mean
@@ -110,6 +109,8 @@ class WeightingFilter:
     def response(self, frequency_hz) -> np.ndarray:
         """Complex frequency response at the given frequencies [Hz]."""
         f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
+        from scipy import signal  # here: importing scipy.signal takes 0.5 s of every process
+
         num, den = self.transfer_function()
         _, h = signal.freqs(num, den, worN=2.0 * math.pi * f)
         return h

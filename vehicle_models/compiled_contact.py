@@ -53,8 +53,8 @@ from contact.wheelset import TrackFrame, forces_in_global_axes, frame_ahead
 from track.alignment_tables import (CURRENT_STATION, FRAME_SIZE, LATERAL_OFFSET,
                                      PREDICTED_STATION)
 from vehicle_models.joint_frames import joint_load, joint_state
-from vehicle_models.native_code import (cached_optimise, native, native_generalised,
-                                         packed_arguments)
+from vehicle_models.native_code import (cached_optimise, law_cache, native,
+                                         native_generalised, packed_arguments)
 from vehicle_models.track_ahead import track_ahead
 
 #: Names of the traced function's arguments: the connector's joint quantities, then the feed.
@@ -68,7 +68,8 @@ _FEED_INPUTS = tuple(f"{v}_{k}" for v in _FEED_VECTORS for k in "xyz") + tuple(
 
 
 def connector_law(params, joint_rows: tuple, *, spin: bool, machine_code: bool = True):
-    """The traced connector function of one wheelset's contact (cached on ``params``).
+    """The traced connector function of one wheelset's contact (cached per parameter set:
+    :func:`~vehicle_models.native_code.law_cache`).
 
     Parameters
     ----------
@@ -97,8 +98,8 @@ def connector_law(params, joint_rows: tuple, *, spin: bool, machine_code: bool =
 def machine_law(params, key: tuple, traced, packed: tuple, *, machine_code: bool):
     """``traced()`` (a traced connector function) with :func:`~vehicle_models.native_code.
     native`'s ``packed`` calling convention, as machine code or not, made once per ``key`` and
-    kept on ``params`` (a parameter set's laws)."""
-    cache = params.__dict__.setdefault("_traced_laws", {})
+    kept per parameter set (:func:`~vehicle_models.native_code.law_cache`)."""
+    cache = law_cache(params)
     if key not in cache:
         fn = traced()
         cache[key] = native(fn, packed=packed) if machine_code else packed_arguments(fn, *packed)
@@ -113,7 +114,8 @@ _PACKED = (len(_JOINT_INPUTS), (len(_FEED_INPUTS),))
 def generalised_law(params, joint_rows: tuple):
     """The contact of every wheelset from their Tait-Bryan nodes' coordinates in one machine
     code call (:func:`vehicle_models.native_code.native_generalised` of the traced connector
-    function without imbalance; cached on ``params``), or None without machine code."""
+    function without imbalance; cached per parameter set:
+    :func:`~vehicle_models.native_code.law_cache`), or None without machine code."""
     return generalised_machine_law(params, ("generalised", joint_rows),
                                    lambda: _traced_connector(params, joint_rows, spin=False),
                                    _PACKED)
@@ -121,16 +123,17 @@ def generalised_law(params, joint_rows: tuple):
 
 def generalised_machine_law(params, key: tuple, traced, packed: tuple):
     """:func:`~vehicle_models.native_code.native_generalised` of ``traced()``, made once per
-    ``key`` and kept on ``params`` (None without machine code)."""
-    cache = params.__dict__.setdefault("_traced_laws", {})
+    ``key`` and kept per parameter set (None without machine code)."""
+    cache = law_cache(params)
     if key not in cache:
         cache[key] = native_generalised(traced(), packed=packed)
     return cache[key]
 
 
 def _traced_connector(params, joint_rows: tuple, *, spin: bool):
-    """The traced float function of :func:`connector_law` (cached on ``params``)."""
-    cache = params.__dict__.setdefault("_traced_laws", {})
+    """The traced float function of :func:`connector_law` (cached per parameter set:
+    :func:`~vehicle_models.native_code.law_cache`)."""
+    cache = law_cache(params)
     key = ("connector traced", joint_rows, spin)
     fn = cache.get(key)
     if fn is not None:

@@ -305,6 +305,34 @@ def _fallback_module(module, reason: str):
     namespace.machine_code_fallback = reason
     return namespace
 
+#: Parameter sets whose laws :func:`law_cache` keeps in a process, the most recent first out
+#: last (a sweep's worker runs many cases of a few parameter sets; each set's laws hold their
+#: traced sources, up to a few MB).
+LAW_CACHE_SIZE = 8
+_LAW_CACHES: dict = {}
+
+
+def law_cache(params) -> dict:
+    """The traced and compiled contact laws of the parameter set ``params`` (a frozen
+    dataclass, e.g. ``contact.WheelsetContactParameters``), as a dict the callers fill by
+    their own keys: one per process for all equal parameter sets (the cases of a sweep at
+    several speeds build equal ones; tracing the post-processing's law alone took about 0.1 s
+    per case), per machine-code switch (:data:`NATIVE_ENV`) and cache folder; at most
+    :data:`LAW_CACHE_SIZE` sets are kept. A parameter set that cannot be hashed keeps its
+    laws on itself."""
+    key = (params, os.environ.get(NATIVE_ENV, "1"), str(cache_root()))
+    try:
+        cache = _LAW_CACHES.pop(key, None)
+    except TypeError:  # an unhashable field
+        return params.__dict__.setdefault("_traced_laws", {})
+    if cache is None:
+        cache = {}
+    _LAW_CACHES[key] = cache  # the most recent last
+    while len(_LAW_CACHES) > LAW_CACHE_SIZE:
+        del _LAW_CACHES[next(iter(_LAW_CACHES))]
+    return cache
+
+
 _OPTIMISER_SALT: list = []
 
 
@@ -339,5 +367,5 @@ def cached_optimise(source: str) -> str:
     return optimised
 
 
-__all__ = ["NATIVE_ENV", "cache_root", "cached_optimise", "code_of", "native",
-           "native_module", "packed_arguments"]
+__all__ = ["LAW_CACHE_SIZE", "NATIVE_ENV", "cache_root", "cached_optimise", "code_of",
+           "law_cache", "native", "native_module", "packed_arguments"]

@@ -28,7 +28,7 @@ def _connector_values(monkeypatch, tmp_path, native_on: bool) -> tuple[np.ndarra
     veh, trk = resolve_case("uz_highspeed_2axle", "curve_R350_h150")
     model = VehicleModel(veh, trk, speed=SPEED,
                          solver=SolverSettings(contact_coupling="connectors"))
-    law = next(v for k, v in model.contact.__dict__["_traced_laws"].items()
+    law = next(v for k, v in native_code.law_cache(model.contact).items()
                if k[0] == "connector")
     values = []
     for lateral, yaw, lateral_speed in ((0.0, 0.0, 0.0), (0.004, 0.003, 0.02),
@@ -173,3 +173,27 @@ def test_a_module_linked_to_python_functions_stays_python(monkeypatch):
     assert not getattr(module, "machine_code", False)
     assert code_of(module) == "python: a linked function has no machine code"
     assert module.conical_step is pre_step_kernels.conical_step
+
+
+def test_law_cache_is_shared_by_equal_parameter_sets_only(monkeypatch):
+    """Two models of the same vehicle and track (a sweep's speeds) share their traced laws;
+    another conicity, or machine code switched off, gets its own; at most LAW_CACHE_SIZE sets
+    are kept."""
+    import dataclasses
+
+    monkeypatch.setenv(NATIVE_ENV, "1")
+    veh, trk = resolve_case("uz_highspeed_2axle", "curve_R350_h150")
+    first = VehicleModel(veh, trk, speed=SPEED, solver=SolverSettings()).contact
+    second = VehicleModel(veh, trk, speed=2.0 * SPEED, solver=SolverSettings()).contact
+    assert first is not second and first == second
+    assert native_code.law_cache(first) is native_code.law_cache(second)
+    assert native_code.law_cache(first)  # the model's laws are in it
+    other = dataclasses.replace(first, conicity=first.conicity + 0.01)
+    assert native_code.law_cache(other) is not native_code.law_cache(first)
+    shared = native_code.law_cache(first)
+    monkeypatch.setenv(NATIVE_ENV, "0")
+    assert native_code.law_cache(first) is not shared
+    monkeypatch.setenv(NATIVE_ENV, "1")
+    for k in range(native_code.LAW_CACHE_SIZE):
+        native_code.law_cache(dataclasses.replace(first, conicity=0.3 + 0.01 * k))
+    assert native_code.law_cache(first) is not shared  # pushed out by newer sets

@@ -14,7 +14,7 @@ import numpy as np
 from contact.vectorised import row_function
 from contact.wheelset import DETAIL_KEYS, details_function, wheelset_rail_forces
 from vehicle_models.compiled_contact import compiled_contacts
-from vehicle_models.native_code import cached_optimise
+from vehicle_models.native_code import cached_optimise, law_cache
 from vehicle_models.recording import (SIDES, _frames_along, _rotations, dot3,
                                       outer_rail_values)
 
@@ -117,8 +117,9 @@ class ConicalContactKind:
 
 def details_rows(params, *, spin: bool):
     """``contact.wheelset.details_function`` over the rows of an array of states
-    (:func:`contact.vectorised.row_function`; cached on ``params``)."""
-    cache = params.__dict__.setdefault("_traced_laws", {})
+    (:func:`contact.vectorised.row_function`; cached per parameter set:
+    :func:`~vehicle_models.native_code.law_cache`)."""
+    cache = law_cache(params)
     key = ("details_rows", spin)
     if key not in cache:
         law = details_function(params, spin=spin, optimise=cached_optimise)

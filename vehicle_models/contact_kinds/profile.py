@@ -37,7 +37,7 @@ from vehicle_models.compiled_contact import (_FEED_INPUTS, _JOINT_INPUTS, Compil
                                              generalised_machine_law, joint_connector,
                                              machine_law)
 from vehicle_models.joint_frames import joint_load, joint_state
-from vehicle_models.native_code import cached_optimise, native_module
+from vehicle_models.native_code import cached_optimise, law_cache, native_module
 from vehicle_models.recording import (SIDES, _frames_along, _rotations, dot3,
                                       outer_rail_values)
 
@@ -85,8 +85,9 @@ def generalised_profile_law(params, joint_rows: tuple):
 
 
 def _traced_profile_connector(params, joint_rows: tuple, *, spin: bool):
-    """The traced float function of :func:`profile_connector_law` (cached on ``params``)."""
-    cache = params.__dict__.setdefault("_traced_laws", {})
+    """The traced float function of :func:`profile_connector_law` (cached per parameter
+    set: :func:`~vehicle_models.native_code.law_cache`)."""
+    cache = law_cache(params)
     key = ("profile_connector traced", joint_rows, spin)
     fn = cache.get(key)
     if fn is not None:
@@ -294,13 +295,13 @@ _FRAME_INPUTS = tuple(f"{v}_{k}" for v in ("origin", "tangent", "lateral", "norm
 
 def profile_details_law(params):
     """:meth:`ProfileContactKind.details_at`'s law traced into one float function and
-    evaluated over the rows of an array (:func:`contact.vectorised.row_function`;
-    cached on ``params``): a row is the wheelset's position, velocity, axle and angular
-    velocity (3 each, global), the track frame's fields (``FramesAlong.inputs``) and the
-    table's feed at its shift (``2 WHEEL_FEED_SIZE``); its values the force and moment (6),
-    the lateral displacement, then per wheel (left, right) ``Y``, ``Q``, the total normal
-    force and the values of ``PROFILE_DETAIL_KEYS``."""
-    cache = params.__dict__.setdefault("_traced_laws", {})
+    evaluated over the rows of an array (:func:`contact.vectorised.row_function`; cached per
+    parameter set: :func:`~vehicle_models.native_code.law_cache`): a row is the wheelset's
+    position, velocity, axle and angular velocity (3 each, global), the track frame's fields
+    (``FramesAlong.inputs``) and the table's feed at its shift (``2 WHEEL_FEED_SIZE``); its
+    values the force and moment (6), the lateral displacement, then per wheel (left, right)
+    ``Y``, ``Q``, the total normal force and the values of ``PROFILE_DETAIL_KEYS``."""
+    cache = law_cache(params)
     key = ("profile_details_rows",)
     fn = cache.get(key)
     if fn is not None:
