@@ -86,6 +86,24 @@ def _step_policy(veh: dict, trk: dict, speed_kmh: float, initial_lateral_m: floa
                             centred_off_straight=centred)
 
 
+def planned_steps(vehicle: str | os.PathLike | Mapping, track: str | os.PathLike | Mapping, *,
+                  speed_kmh: float, duration_s: float, initial_lateral_m: float = 0.0,
+                  initial_station_m: float = 0.0,
+                  overrides: Sequence[str] | Mapping[str, Mapping[str, Any]] | None = None,
+                  initial_state: str = "equilibrium", **solver_options: Any) -> float:
+    """The number of time steps [-] a :func:`simulate` call with these arguments integrates:
+    ``duration_s`` over the step of its step policy (a settling run left out). The cost of a
+    run is about proportional to it (per step the conical and profile contacts cost about
+    the same since the PreStep feed runs as machine code), so that a sweep starts its longest
+    cases first (:func:`studies.sweep.longest_first`). ``acceleration_settle_s`` is accepted
+    and ignored, so that a sweep case's options can be passed as they are."""
+    solver_options.pop("acceleration_settle_s", None)
+    veh, trk = resolve_case(vehicle, track, overrides=overrides)
+    policy = _step_policy(veh, trk, speed_kmh, initial_lateral_m, initial_station_m,
+                          initial_state, solver_options)
+    return float(duration_s) / policy["step_s"]
+
+
 def simulate(vehicle: str | os.PathLike | Mapping, track: str | os.PathLike | Mapping, *,
              speed_kmh: float, duration_s: float, initial_lateral_m: float = 0.0,
              initial_station_m: float = 0.0,

@@ -306,6 +306,28 @@ def case_inputs_digest(case: Case, *, _resolved: dict | None = None) -> str:
     return hashlib.sha256(json_text(data).encode("utf-8")).hexdigest()
 
 
+def longest_first(cases: Sequence[Case], resolved: dict | None = None) -> list[Case]:
+    """``cases`` by their planned number of time steps, most first
+    (:func:`studies.simulation.planned_steps`; a case that does not resolve counts 0 and
+    runs last, ties keep their order): workers that take the next case when one is done then
+    end close together. ``resolved``: the parameter sets of :func:`case_inputs_digest`'s
+    cache, used instead of loading them again."""
+    from studies.simulation import planned_steps
+
+    def steps(case: Case) -> float:
+        sets = (resolved or {}).get((str(case.vehicle), str(case.track), tuple(case.overrides)))
+        vehicle, track, overrides = ((sets["vehicle"], sets["track"], None) if sets
+                                     else (case.vehicle, case.track, list(case.overrides)))
+        try:
+            return planned_steps(vehicle, track, speed_kmh=case.speed_kmh,
+                                 duration_s=case.duration_s, overrides=overrides,
+                                 **case.options)
+        except Exception:  # noqa: BLE001 - the case itself records its error
+            return 0.0
+
+    return sorted(cases, key=steps, reverse=True)
+
+
 def inputs_path(out_dir: Path, case_id: str) -> Path:
     """File holding the digest of a finished case's inputs (:func:`case_inputs_digest`)."""
     return Path(out_dir) / "cases" / f"{case_id}.inputs"
@@ -730,6 +752,8 @@ def run_cases(cases: Sequence[Case], out_dir: str | os.PathLike, *, jobs: int | 
         write_atomic(case_path(out, case.case_id), text)  # last: marks it done
         bar.update(case.case_id, summary.get("status", "?"))
 
+    if runner is _run_case and (backend == "dask" or jobs > 1):
+        todo = longest_first(todo, resolved)  # the last worker to finish finishes sooner
     try:
         if not todo:
             pass

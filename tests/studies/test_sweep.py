@@ -731,3 +731,30 @@ def test_damaged_case_files_rerun_the_case(tmp_path, damage):
     assert logged(log) == ["v040", "v080", "v080"]
     assert (case_path(out, "v080").read_bytes(), series_path(out, "v080").read_bytes()) == \
         reference
+
+
+def test_planned_steps_follow_the_step_policy():
+    """``planned_steps`` is the duration over the step the run takes (the step policy's for a
+    case given no step: 5 ms for the quasi-static conical case at 100 km/h, 1.25 ms for the
+    profile contact; a given step as given)."""
+    from studies.simulation import planned_steps
+
+    assert planned_steps("uz_highspeed_2axle", "curve_R350_h150", speed_kmh=100.0,
+                         duration_s=10.0) == pytest.approx(2000.0)
+    assert planned_steps("manchester_vehicle1", "curve_R600_h150_1435", speed_kmh=120.0,
+                         duration_s=10.0) == pytest.approx(8000.0)
+    assert planned_steps("uz_highspeed_2axle", "curve_R350_h150", speed_kmh=100.0,
+                         duration_s=10.0, step_s=2.0e-3) == pytest.approx(5000.0)
+
+
+def test_longest_first_orders_by_planned_steps():
+    """Most steps first, an unresolvable case last, ties in their given order."""
+    from studies.sweep import longest_first
+
+    short = Case("short", "uz_highspeed_2axle", "curve_R350_h150", 100.0, 5.0)
+    tie = Case("tie", "uz_highspeed_2axle", "curve_R350_h150", 120.0, 5.0)
+    profile = Case("profile", "manchester_vehicle1", "curve_R600_h150_1435", 120.0, 5.0)
+    long = Case("long", "uz_highspeed_2axle", "curve_R350_h150", 100.0, 15.0)
+    broken = Case("broken", "no_such_vehicle", "curve_R350_h150", 100.0, 50.0)
+    order = [c.case_id for c in longest_first([broken, short, tie, profile, long])]
+    assert order == ["profile", "long", "short", "tie", "broken"]
