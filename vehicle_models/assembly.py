@@ -619,21 +619,22 @@ class VehicleModel:
         dt = t - self.state.__dict__.get("_steer_time", t)
         self.state.__dict__["_steer_time"] = t
         frames = self.frame_names
-        # every body's rotation once per step (each read allocates in Exudyn)
+        forced = self.steering_mode == "forced"
+        bogie = dict(zip(self.wheelset_names, self.layout.wheelset_bogie))
+        # the rotations the mode needs, each read once per step (each read allocates in
+        # Exudyn): the frames' and the car body's (forced), the frames' and the wheelsets'
         rotation = {name: self.node_rotation(name)
-                    for name in (*self.wheelset_names, *frames, "car_body")
-                    if name in self.nodes}
-        relative = {}
-        for ws, ib in zip(self.wheelset_names, self.layout.wheelset_bogie):
-            relative[ws] = (self._relative_yaw(rotation[frames[ib]], rotation[ws]), ib)
+                    for name in ((*frames, "car_body") if forced
+                                 else (*self.wheelset_names, *frames))}
+        if not forced:  # each wheelset's yaw relative to its frame
+            relative = {ws: self._relative_yaw(rotation[frames[ib]], rotation[ws])
+                        for ws, ib in bogie.items()}
         for ws, link in self.steering_links.items():
-            if self.steering_mode == "self_steering":
-                ib = relative[ws][1]
-                others = [w for w, (_, b) in relative.items() if b == ib and w != ws]
-                target = -sum(relative[w][0] for w in others)
+            ib = bogie[ws]
+            if not forced:  # self-steering: minus the other wheelsets' yaw on the frame
+                target = -sum(relative[w] for w, b in bogie.items() if b == ib and w != ws)
             else:
                 # radial position: wheelset yaw to frame dx/R, frame yaw to body x_b/R
-                ib = relative[ws][1]
                 target = (st["gain"] * link["dx"] / self.layout.bogie_x[ib]
                           * self._relative_yaw(rotation["car_body"], rotation[frames[ib]]))
             lag = st["lag_s"] if self.steering_mode == "forced" else 0.0
