@@ -697,9 +697,12 @@ class VehicleModel:
                 self.contact_coupling = "generic"
                 self._keep_alive.append(function)
                 empty = np.zeros((0, 0))
+                jacobian = getattr(function, "jacobian", None)
+                extra = {} if jacobian is None else {"jacobianUserFunction": jacobian}
                 self.mbs.AddObject(ObjectGenericODE2(
                     nodeNumbers=nodes, massMatrix=empty, stiffnessMatrix=empty,
-                    dampingMatrix=empty, forceVector=np.zeros(0), forceUserFunction=function))
+                    dampingMatrix=empty, forceVector=np.zeros(0), forceUserFunction=function,
+                    **extra))
                 return
         for index, name in enumerate(self.wheelset_names):
             m1 = self._marker(self.bodies[name], (0.0, 0.0, 0.0), AXLE_TO_JOINT_Z)

@@ -250,6 +250,14 @@ class CompiledContacts:
         def contacts(mbs, t, itemNumber, q, q_t):
             return kernel(np.array(q), np.array(q_t), refs, g, *arrays)
 
+        jacobian_kernel = kernel.jacobian
+        rel, minimum = numerical_differentiation_steps()
+
+        def jacobian(mbs, t, itemNumber, q, q_t, fODE2, fODE2_t):
+            return jacobian_kernel(np.array(q), np.array(q_t), refs, g, fODE2, fODE2_t, rel,
+                                   minimum, *arrays)
+
+        contacts.jacobian = jacobian  # the object's jacobianUserFunction
         self.functions.append(contacts)
         return contacts
 
@@ -306,6 +314,20 @@ class CompiledContacts:
             stations[index] = row[CURRENT_STATION]
             offsets.append(row[LATERAL_OFFSET])
         return offsets
+
+
+def numerical_differentiation_steps() -> tuple[float, float]:
+    """Exudyn's numerical differentiation settings the generic object's Jacobian function
+    follows (:func:`vehicle_models.native_code.native_generalised`): ``relativeEpsilon`` and
+    ``minimumCoordinateSize`` [-, m or rad], as the model's simulation settings have them
+    (Exudyn's defaults, without reference coordinates in the step)."""
+    import exudyn as exu
+
+    settings = exu.SimulationSettings().timeIntegration.newton.numericalDifferentiation
+    if settings.addReferenceCoordinatesToEpsilon:
+        raise RuntimeError("the contacts' Jacobian function assumes Exudyn's default "
+                           "addReferenceCoordinatesToEpsilon = False")
+    return float(settings.relativeEpsilon), float(settings.minimumCoordinateSize)
 
 
 def compiled_contacts(model) -> CompiledContacts:

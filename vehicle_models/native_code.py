@@ -176,16 +176,21 @@ def native_generalised(fn, *, packed: tuple[int, tuple[int, ...]]):
             f"{_tuple_return(fn.source)}\n\n\n_traced = _nb.njit(**{JIT_OPTIONS!r})(traced)\n\n\n"
             f"{kernels}\n\n_inputs = _nb.njit(**{JIT_OPTIONS!r})(node_joint_inputs)\n"
             f"_load = _nb.njit(**{JIT_OPTIONS!r})(node_generalised_load)\n\n\n"
-            f"{_generalised_source(fn.__code__.co_argcount, start, sizes)}")
+            f"{_generalised_source(fn.__code__.co_argcount, start, sizes)}\n\n"
+            f"{_jacobian_source(fn.__code__.co_argcount, start, sizes)}")
     try:
         module = _cached_module(numba, text, "generalised")
         compiled = numba.njit(**JIT_OPTIONS)(module.generalised)
-        compiled(np.zeros(6), np.zeros(6), np.zeros(6), np.zeros(9),
-                 *[np.zeros((1, n)) for n in sizes])  # compile (or load) now
+        jacobian = numba.njit(**JIT_OPTIONS)(module.jacobian)
+        arrays = [np.zeros((1, n)) for n in sizes]
+        compiled(np.zeros(6), np.zeros(6), np.zeros(6), np.zeros(9), *arrays)  # compile now
+        jacobian(np.zeros(6), np.zeros(6), np.zeros(6), np.zeros(9), 1.0, 1.0, 1e-7, 1e-2,
+                 *arrays)
     except Exception:  # noqa: BLE001 - any failure keeps the connectors
         return None
     compiled.source = fn.source
     compiled.machine_code = True
+    compiled.jacobian = jacobian
     return compiled
 
 
@@ -193,6 +198,19 @@ def _generalised_source(count: int, start: int, sizes: tuple[int, ...]) -> str:
     """Source of ``generalised(q, qt, refs, g, a0, ...)`` (see :func:`native_generalised`):
     ``traced``'s ``count`` arguments are the ``start`` joint quantities, then row ``i`` of each
     feed array."""
+    arrays, inner = _law_arguments(count, start, sizes)
+    return (f"def generalised(q, qt, refs, g, {', '.join(arrays)}):\n"
+            f"    out = _np.empty(q.shape[0])\n"
+            f"    for i in range(q.shape[0] // 6):\n"
+            f"        k = 6 * i\n"
+            f"        j = _inputs(g, q, qt, refs, k)\n"
+            f"        _load(g, q, refs, k, _traced({', '.join(inner)}), out)\n"
+            f"    return out\n")
+
+
+def _law_arguments(count: int, start: int, sizes: tuple[int, ...]) -> tuple[list, list]:
+    """The feed arrays' names and ``traced``'s arguments in :func:`_generalised_source` and
+    :func:`_jacobian_source`: the joint quantities ``j[...]``, then row ``i`` of each feed."""
     if start != 11 or count != start + sum(sizes):
         raise ValueError("a generalised contact function takes the 11 joint quantities and "
                          "its feeds, nothing else")
@@ -200,12 +218,64 @@ def _generalised_source(count: int, start: int, sizes: tuple[int, ...]) -> str:
     inner = [f"j[{i}]" for i in range(start)]
     for array, size in zip(arrays, sizes):
         inner += [f"{array}[i, {m}]" for m in range(size)]
-    return (f"def generalised(q, qt, refs, g, {', '.join(arrays)}):\n"
-            f"    out = _np.empty(q.shape[0])\n"
-            f"    for i in range(q.shape[0] // 6):\n"
+    return arrays, inner
+
+
+def _jacobian_source(count: int, start: int, sizes: tuple[int, ...]) -> str:
+    """Source of ``jacobian(q, qt, refs, g, f, f_t, rel, minimum, a0, ...)``: the Jacobian an
+    ``ObjectGenericODE2``'s ``jacobianUserFunction`` returns for the forces of
+    ``generalised`` (``f``, ``f_t``: Exudyn's factors on the coordinates and on their rates;
+    ``rel``, ``minimum``: its numerical differentiation's ``relativeEpsilon`` and
+    ``minimumCoordinateSize``).
+
+    The same floats as Exudyn's numerical differentiation of the object (its
+    ``CSystem::JacobianODE2RHS`` on an object without a Jacobian function, Exudyn 1.11-1.13):
+    of the left-hand side ``0 - F``, one-sided, column by column, the coordinate raised by
+    ``rel max(minimum, |q_c|)`` (no reference coordinates in the step), the column
+    ``((1 / eps) (-f)) (lhs0 - lhs1)``, then the rates' columns added likewise with ``f_t``
+    (Exudyn passes the user function minus its system factors). A wheelset's forces depend
+    on its own node only, so only its 6 x 6 blocks are evaluated (the others are zero in
+    Exudyn's too): 13 law evaluations per wheelset and Jacobian instead of Exudyn's 48 calls
+    of the whole function."""
+    arrays, inner = _law_arguments(count, start, sizes)
+    law = f"_traced({', '.join(inner)})"
+    return (f"def jacobian(q, qt, refs, g, f, f_t, rel, minimum, {', '.join(arrays)}):\n"
+            f"    n = q.shape[0]\n"
+            f"    out = _np.zeros((n, n))\n"
+            f"    f0 = _np.empty(n)\n"
+            f"    f1 = _np.empty(n)\n"
+            f"    qp = q.copy()\n"
+            f"    vp = qt.copy()\n"
+            f"    for i in range(n // 6):\n"
             f"        k = 6 * i\n"
             f"        j = _inputs(g, q, qt, refs, k)\n"
-            f"        _load(g, q, refs, k, _traced({', '.join(inner)}), out)\n"
+            f"        _load(g, q, refs, k, {law}, f0)\n"
+            f"        if f != 0.0:\n"
+            f"            for c in range(6):\n"
+            f"                x = q[k + c]\n"
+            f"                a = abs(x)\n"
+            f"                eps = rel * (minimum if minimum > a else a)\n"
+            f"                qp[k + c] = x + eps\n"
+            f"                j = _inputs(g, qp, qt, refs, k)\n"
+            f"                _load(g, qp, refs, k, {law}, f1)\n"
+            f"                qp[k + c] = x\n"
+            f"                scale = (1.0 / eps) * (-f)\n"
+            f"                for r in range(6):\n"
+            f"                    out[k + r, k + c] = scale * ((0.0 - f0[k + r])"
+            f" - (0.0 - f1[k + r]))\n"
+            f"        if f_t != 0.0:\n"
+            f"            for c in range(6):\n"
+            f"                v = qt[k + c]\n"
+            f"                a = abs(v)\n"
+            f"                eps = rel * (minimum if minimum > a else a)\n"
+            f"                vp[k + c] = v + eps\n"
+            f"                j = _inputs(g, q, vp, refs, k)\n"
+            f"                _load(g, q, refs, k, {law}, f1)\n"
+            f"                vp[k + c] = v\n"
+            f"                scale = (1.0 / eps) * (-f_t)\n"
+            f"                for r in range(6):\n"
+            f"                    out[k + r, k + c] += scale * ((0.0 - f0[k + r])"
+            f" - (0.0 - f1[k + r]))\n"
             f"    return out\n")
 
 

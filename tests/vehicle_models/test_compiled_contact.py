@@ -153,3 +153,87 @@ def test_generic_object_by_default():
     assert types.count("GenericODE2") == 1
     # the remaining user-function connectors: the speed driver and the two lateral elements
     assert types.count("ConnectorRigidBodySpringDamper") == 14 + 3
+
+
+def _without_jacobian_function(monkeypatch):
+    """Models built now leave the generic object's Jacobian to Exudyn's numerical
+    differentiation."""
+    from vehicle_models.compiled_contact import CompiledContacts
+
+    generalised = CompiledContacts.generalised
+
+    def plain(self, nodes):
+        function = generalised(self, nodes)
+        if function is None:
+            return None
+
+        def contacts(mbs, t, itemNumber, q, q_t):
+            return function(mbs, t, itemNumber, q, q_t)
+
+        return contacts
+
+    monkeypatch.setattr(CompiledContacts, "generalised", plain)
+
+
+@pytest.mark.parametrize("vehicle, track, speed", [
+    ("uz_highspeed_2axle", "curve_R350_h150", 100.0),
+    ("manchester_vehicle1", "curve_R600_h150_1435", 120.0)], ids=["conical", "profile"])
+def test_jacobian_function_runs_as_exudyns_numerical_jacobian(monkeypatch, vehicle, track,
+                                                              speed):
+    """Second formulation: the generic object's ``jacobianUserFunction``
+    (``native_code._jacobian_source``, one machine-code call per Jacobian) against Exudyn's
+    own numerical differentiation of the object (48 calls of its force function): started
+    centred in the transition curve (the leading wheelset thrown onto its flange, Newton
+    updating its Jacobian dozens of times), the runs are the same bit for bit."""
+    runs = []
+    for plain in (False, True):
+        with monkeypatch.context() as patch:
+            if plain:
+                _without_jacobian_function(patch)
+            runs.append(studies.simulate(vehicle, track, speed_kmh=speed, duration_s=0.6,
+                                         initial_station_m=90.0, initial_state="centred",
+                                         progress=False))
+    with_function, numerical = runs
+    assert max(numerical[f"ws1.{s}.flange"].max() for s in ("left", "right")) > 1.0e3
+    for column in numerical.timeseries:
+        np.testing.assert_array_equal(with_function[column], numerical[column], err_msg=column)
+
+
+def test_jacobian_function_is_the_one_sided_difference_of_the_forces():
+    """The Jacobian function against a brute-force construction from the force function of
+    the same object: column c is ``((1 / eps) (-f)) ((0 - F(q)) - (0 - F(q + eps e_c)))``
+    with ``eps = 1e-7 max(0.01, |q_c|)``, and likewise with ``f_t`` on the rates (Exudyn's
+    numerical differentiation, ``CSystem::JacobianODE2RHS``), at a flanging state of all four
+    wheelsets; blocks between different wheelsets are zero."""
+    veh, trk = resolve_case("uz_highspeed_2axle", "curve_R350_h150")
+    model = VehicleModel(veh, trk, speed=SPEED, solver=SolverSettings())
+    feeder = compiled_contacts(model)
+    contacts = feeder.functions[-1]
+    rng = np.random.default_rng(7)
+    n = 6 * len(model.wheelset_names)
+    q = np.zeros(n)
+    qt = np.zeros(n)
+    for k in range(0, n, 6):  # flanging to the right (y = -9 mm), yawed, rolling at speed
+        q[k:k + 6] = [rng.normal(0, 1e-3), -0.0095 + rng.normal(0, 2e-4), 5e-4, 1e-3, -2e-3,
+                      0.3]
+        qt[k:k + 6] = [SPEED, rng.normal(0, 0.02), 0.0, 0.0, 0.01, SPEED / 0.46]
+    f, f_t = 1.7e6, 3.1e3
+
+    def forces(qq, vv):
+        return np.asarray(contacts(model.mbs, 0.0, 0, qq.tolist(), vv.tolist()))
+
+    base = forces(q, qt)
+    expected = np.zeros((n, n))
+    for c in range(n):
+        for factor, which in ((f, 0), (f_t, 1)):
+            x = (q, qt)[which][c]
+            eps = 1e-7 * (0.01 if 0.01 > abs(x) else abs(x))
+            moved = [q.copy(), qt.copy()]
+            moved[which][c] = x + eps
+            column = ((1.0 / eps) * (-factor)) * ((0.0 - base) - (0.0 - forces(*moved)))
+            expected[:, c] = column if which == 0 else expected[:, c] + column
+    got = np.asarray(contacts.jacobian(model.mbs, 0.0, 0, q.tolist(), qt.tolist(), f, f_t))
+    assert np.abs(base).max() > 1.0e3  # the flanges carry load
+    np.testing.assert_array_equal(got, expected)
+    blocks = np.kron(np.eye(n // 6), np.ones((6, 6)))
+    assert not got[blocks == 0].any()
