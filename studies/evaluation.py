@@ -1,7 +1,7 @@
 """Standard post-processing of a run: EN 14363-style safety values, EN 12299 comfort, Sperling.
 
 Pure functions of a time-series table (the columns of :mod:`vehicle_models.recording`) and
-of plain arrays; numpy and scipy.signal only, no Exudyn, files or plots.
+of plain arrays; numpy only, no Exudyn, files or plots.
 
 * Signals are resampled over distance (a uniform station grid, :func:`resample_over_distance`)
   before the sliding means and the percentiles, as the standard evaluates per length of track.
@@ -107,13 +107,13 @@ class WeightingFilter:
         return num, den
 
     def response(self, frequency_hz) -> np.ndarray:
-        """Complex frequency response at the given frequencies [Hz]."""
+        """Complex frequency response at the given frequencies [Hz]: the transfer function's
+        polynomials at ``s = i 2 pi f`` (Horner's scheme, as ``scipy.signal.freqs``, whose
+        import alone took 0.5 s of every run's process)."""
         f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
-        from scipy import signal  # here: importing scipy.signal takes 0.5 s of every process
-
         num, den = self.transfer_function()
-        _, h = signal.freqs(num, den, worN=2.0 * math.pi * f)
-        return h
+        s = 1j * (2.0 * math.pi * f)
+        return np.polyval(num, s) / np.polyval(den, s)
 
     def gain_at(self, frequency_hz) -> np.ndarray:
         """Modulus of the weighting at the given frequencies [Hz] [-]."""

@@ -149,3 +149,22 @@ def test_done_when_case_has_the_evaluation_block():
     mask = steady_curve_mask(result.timeseries)
     floor = np.mean(result["floor.centre.a_lat"][mask])
     assert floor == pytest.approx(np.mean(result["body.a_lat"][mask]), rel=0.01)
+
+
+def test_weighting_response_is_scipys_analog_frequency_response():
+    """The weightings' response (Horner's scheme on the transfer function at s = i 2 pi f)
+    against ``scipy.signal.freqs`` of the same polynomials, an independent implementation:
+    the same complex values from 0.01 Hz to 1 kHz."""
+    from scipy import signal
+
+    from studies import evaluation
+
+    f = np.logspace(-2, 3, 401)
+    filters = [v for v in vars(evaluation).values()
+               if isinstance(v, evaluation.WeightingFilter)]
+    assert filters
+    for weighting in filters:
+        num, den = weighting.transfer_function()
+        _, expected = signal.freqs(num, den, worN=2.0 * np.pi * f)
+        np.testing.assert_allclose(weighting.response(f), expected, rtol=1e-14, atol=0.0,
+                                   err_msg=weighting.name)
