@@ -820,7 +820,10 @@ class VehicleModel:
         tangential elements' points, the track ahead of them all in one
         :meth:`~vehicle_models.track_ahead.TrackAhead.grouped_rows` call fed to the contacts
         (:mod:`vehicle_models.contact_kinds`) and the tangential elements, and the
-        divergence and derailment checks (False stops the run)."""
+        divergence and derailment checks (False stops the run). Where it covers the case
+        (:func:`vehicle_models.step_feed.step_feed`), all of that after the set points is
+        one machine-code call with the same floats (:class:`~vehicle_models.step_feed.
+        StepFeed`)."""
         state = self.state
         if self.steering_links:
             self._update_steering(t)
