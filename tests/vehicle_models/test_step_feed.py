@@ -37,10 +37,14 @@ def _run(monkeypatch, case: str, *, python: bool, duration_s: float = 0.3, **opt
                                 progress=False, **options)
 
 
-@pytest.mark.parametrize("case", sorted(CASES))
-def test_machine_code_feed_runs_as_the_python_feed_bit_for_bit(monkeypatch, case):
-    fast = _run(monkeypatch, case, python=False)
-    slow = _run(monkeypatch, case, python=True)
+@pytest.mark.parametrize("case, options", [
+    ("conical", {}), ("profile", {}),
+    ("conical", {"element_functions": "python"})], ids=["conical", "profile", "no_elements"])
+def test_machine_code_feed_runs_as_the_python_feed_bit_for_bit(monkeypatch, case, options):
+    """``no_elements``: the speed driver in Python projects its own point at every call, so
+    the feed has no tangential element to feed."""
+    fast = _run(monkeypatch, case, python=False, **options)
+    slow = _run(monkeypatch, case, python=True, **options)
     assert fast.summary["pre_step_code"] == "numba"
     assert slow.summary["pre_step_code"] == "python"
     assert fast.status == slow.status == "ok"
