@@ -14,10 +14,12 @@ they are one call per step (:class:`vehicle_models.step_feed.StepFeed`), and the
 floats as the Python PreStep (tested bit for bit).
 
 The functions use only float arithmetic, :mod:`math`, indexing and loops. Each returns a
-status ``(code, index, value)``: :data:`OK` (``index`` the number of tangential elements fed),
-:data:`NOT_FINITE` (wheelset ``index``'s centre is not finite), :data:`NO_PROJECTION` (the
-projection of point ``index`` did not converge) or :data:`DERAILED` (wheelset ``index``'s
-lateral offset ``value`` [m] exceeds the limit).
+status ``(code, index, value, fed)``: :data:`OK`, :data:`NOT_FINITE` (wheelset ``index``'s
+centre is not finite), :data:`NO_PROJECTION` (the projection of point ``index`` did not
+converge) or :data:`DERAILED` (wheelset ``index``'s lateral offset ``value`` [m] exceeds the
+limit), and the number ``fed`` of tangential elements whose feed rows were written (as the
+Python PreStep, which feeds them before its derailment check: Exudyn evaluates the stopped
+step's last sample with them).
 """
 
 from __future__ import annotations
@@ -97,12 +99,12 @@ def _track_rows(tables, q, qt, wheelsets, wheelset_references, elements, element
 
 def _derailment(rows, n, limit, fed):
     """The first of the ``n`` wheelsets whose lateral offset exceeds ``limit`` [m] in its track
-    row: ``(DERAILED, wheelset, offset)``, else ``(OK, fed, 0.0)``."""
+    row: ``(DERAILED, wheelset, offset, fed)``, else ``(OK, -1, 0.0, fed)``."""
     for w in range(n):
         y = rows[w, LATERAL_OFFSET]
         if abs(y) > limit:
-            return DERAILED, w, y
-    return OK, fed, 0.0
+            return DERAILED, w, y, fed
+    return OK, -1, 0.0, fed
 
 
 def conical_step(tables, q, qt, wheelsets, wheelset_references, elements, element_references,
@@ -139,13 +141,13 @@ def conical_step(tables, q, qt, wheelsets, wheelset_references, elements, elemen
     Returns
     -------
     tuple
-        The status ``(code, index, value)`` (see the module docstring).
+        The status ``(code, index, value, fed)`` (see the module docstring).
     """
     code, index, m = _track_rows(tables, q, qt, wheelsets, wheelset_references, elements,
                                  element_references, element_slots, step, stations, points,
                                  guesses, rows, track_feeds, element_feeds)
     if code != OK:
-        return code, index, 0.0
+        return code, index, 0.0, 0
     return _derailment(rows, len(wheelsets), limit, m - len(wheelsets))
 
 
@@ -165,7 +167,7 @@ def profile_step(tables, q, qt, wheelsets, wheelset_references, elements, elemen
                                  element_references, element_slots, step, stations, points,
                                  guesses, rows, track_feeds, element_feeds)
     if code != OK:
-        return code, index, 0.0
+        return code, index, 0.0, 0
     n = len(wheelsets)
     for w in range(n):
         p = points[w]

@@ -110,9 +110,10 @@ class StepFeed:
 
     def run(self, coordinates: np.ndarray, rates: np.ndarray) -> tuple[int, int, float]:
         """Feed this step from the ODE2 ``coordinates`` and their ``rates`` (arrays at the
-        start of the step); keeps ``model.state.stations``. Returns the status
-        ``(code, index, value)`` of :mod:`vehicle_models.pre_step_kernels` (``NOT_FINITE``
-        and ``DERAILED`` for the PreStep to report).
+        start of the step); keeps ``model.state.stations`` and sets the fed tangential
+        elements' values. Returns ``(code, index, value)`` of the status of
+        :mod:`vehicle_models.pre_step_kernels` (``NOT_FINITE`` and ``DERAILED`` for the
+        PreStep to report).
 
         Raises
         ------
@@ -122,13 +123,12 @@ class StepFeed:
         """
         stations = self.model.state.stations
         self.stations[:] = stations
-        code, index, value = self.kernel(self.tables, coordinates, rates, *self.args)
+        code, index, value, count = self.kernel(self.tables, coordinates, rates, *self.args)
         stations[:] = self.stations.tolist()
         if code == pre_step_kernels.NO_PROJECTION:
             raise projection_error(self.points[index].tolist(), float(self.guesses[index]))
-        if code == pre_step_kernels.OK:
-            for fed, row in zip(self.fed[:index], self.element_feeds):
-                fed.SetVector(row.tolist())
+        for fed, row in zip(self.fed[:count], self.element_feeds):
+            fed.SetVector(row.tolist())
         return code, index, value
 
 

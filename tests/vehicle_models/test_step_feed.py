@@ -55,16 +55,26 @@ def test_machine_code_feed_runs_as_the_python_feed_bit_for_bit(monkeypatch, case
 
 
 def test_a_derailment_stops_both_paths_alike(monkeypatch):
-    """The leading wheelset's flange contact moves it more than 0.1 mm past the flange
-    clearance (rail push-out and contact compliance): with that margin both paths stop at the
-    same step with the same cause."""
-    options = {"derailment_lateral_m": 1.0e-4}
-    fast = _run(monkeypatch, "conical", python=False, **options)
-    slow = _run(monkeypatch, "conical", python=True, **options)
+    """The standard vehicle at 170 km/h into the R = 350 m curve (a case of the
+    ``steering_wear`` study, its 5 ms): the leading wheelset climbs its flange and the run
+    stops on the derailment check after about 3.8 s. Both paths stop at the same step with the
+    same cause, and every column is the same, the last sample at the stop too (Exudyn
+    evaluates it with that step's feed of the speed driver)."""
+    runs = []
+    for python in (False, True):
+        with monkeypatch.context() as patch:
+            if python:
+                patch.setattr(assembly, "step_feed", lambda model: None)
+            runs.append(studies.simulate("uz_highspeed_2axle", "curve_R350_h150",
+                                         speed_kmh=170.0, duration_s=4.5, step_s=5.0e-3,
+                                         newton_relative_tolerance=1.0e-3, progress=False))
+    fast, slow = runs
     assert fast.status == slow.status == "derailed"
-    assert fast.summary["stop_time_s"] == slow.summary["stop_time_s"]
+    assert fast.summary["stop_time_s"] == slow.summary["stop_time_s"] < 4.5
     assert fast.summary["cause"] == slow.summary["cause"]
     assert "exceeds flange clearance" in fast.summary["cause"]
+    for column in fast.timeseries:
+        np.testing.assert_array_equal(fast[column], slow[column], err_msg=column)
 
 
 def _kernel_arguments(q):
@@ -88,10 +98,10 @@ def test_kernel_status_of_a_wheelset_on_straight_track(y, limit, expected):
     kernel (in Python here) reports a derailment past ``limit`` with that offset, and a
     non-finite centre."""
     q = np.array([0.0, y, 0.0, 0.0, 0.0, 0.0])
-    code, index, value = pre_step_kernels.conical_step(*_kernel_arguments(q), limit)
-    assert code == expected
+    code, index, value, fed = pre_step_kernels.conical_step(*_kernel_arguments(q), limit)
+    assert code == expected and fed == 0
     if expected == pre_step_kernels.DERAILED:
         assert (index, value) == (0, pytest.approx(y, abs=1e-15))
     q[1] = np.nan
-    code, index, _ = pre_step_kernels.conical_step(*_kernel_arguments(q), limit)
-    assert (code, index) == (pre_step_kernels.NOT_FINITE, 0)
+    code, index, _, fed = pre_step_kernels.conical_step(*_kernel_arguments(q), limit)
+    assert (code, index, fed) == (pre_step_kernels.NOT_FINITE, 0, 0)
