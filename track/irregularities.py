@@ -35,6 +35,8 @@ from typing import Any
 
 import numpy as np
 
+from . import irregularity_tables as tables_
+from .irregularity_tables import dip_value, kink_value, rail_values, sampled_value
 from .random_irregularity import random_irregularity
 
 __all__ = ["lateral_cosine_kink", "periodic_dip", "RailIrregularities"]
@@ -58,24 +60,6 @@ def _check_finite(name: str, value: float) -> float:
 
 def _is_scalar(s: Any) -> bool:
     return isinstance(s, (float, int)) and not isinstance(s, bool)
-
-
-# ---------------------------------------------------------------- scalar kernels (no checks)
-def _kink_scalar(s: float, start: float, length: float, amplitude: float) -> float:
-    u = s - start
-    if u < 0.0 or u > length:
-        return 0.0
-    return 0.5 * amplitude * (1.0 - math.cos(_TWO_PI * u / length))
-
-
-def _dip_scalar(s: float, period: float, start: float, length: float, depth: float) -> float:
-    d = s - start
-    u = d - period * math.floor(d / period + 0.5)
-    if u < 0.0:
-        u = -u
-    if u > 0.5 * length:
-        return 0.0
-    return -0.5 * depth * (1.0 + math.cos(_TWO_PI * u / length))
 
 
 # ---------------------------------------------------------------- public shape functions
@@ -106,7 +90,7 @@ def lateral_cosine_kink(
     length = _check_positive("length", length)
     amplitude = _check_finite("amplitude", amplitude)
     if _is_scalar(s):
-        return _kink_scalar(float(s), start, length, amplitude)
+        return kink_value(float(s), start, length, amplitude)
     u = np.asarray(s, dtype=float) - start
     inside = (u >= 0.0) & (u <= length)
     return np.where(inside, 0.5 * amplitude * (1.0 - np.cos(_TWO_PI * u / length)), 0.0)
@@ -150,7 +134,7 @@ def periodic_dip(
     if length > period:
         raise ValueError(f"dip length {length} m exceeds the period {period} m")
     if _is_scalar(s):
-        return _dip_scalar(float(s), period, start, length, depth)
+        return dip_value(float(s), period, start, length, depth)
     d = np.asarray(s, dtype=float) - start
     u = np.abs(d - period * np.floor(d / period + 0.5))
     inside = u <= 0.5 * length
@@ -192,14 +176,7 @@ class _Sampled:
         self.values = [float(v) for v in values * ramp]
 
     def at(self, s: float) -> float:
-        u = (s - self.start) / self.step
-        if u < 0.0:
-            return 0.0
-        i = int(u)
-        if i >= len(self.values) - 1:
-            return 0.0
-        f = u - i
-        return self.values[i] * (1.0 - f) + self.values[i + 1] * f
+        return sampled_value(s, self.start, self.step, self.values, 0, len(self.values))
 
     def sample(self, s: np.ndarray) -> np.ndarray:
         """:meth:`at` at many stations, with the same operations (the same floats)."""
@@ -298,6 +275,45 @@ class RailIrregularities:
             descriptions.append({"type": kind, "rail": rail, **params})
         self._items = tuple(compiled)
         self._descriptions = descriptions
+        self._tables = self._layout()
+        self._array_tables = None
+
+    def _layout(self) -> tuple:
+        """The items as the tables of :mod:`track.irregularity_tables` (lists)."""
+        t: list = [[] for _ in range(8)]
+        samples: list[float] = []
+        for is_lateral, args, left, right in self._items:
+            if args is None:  # a sampled random irregularity
+                kind, lateral = tables_.SAMPLED, is_lateral.lateral
+                parameters = [is_lateral.start, is_lateral.step, 0.0, 0.0]
+                first, count = len(samples), len(is_lateral.values)
+                samples += is_lateral.values
+            else:
+                kind = tables_.KINK if is_lateral else tables_.DIP
+                lateral, first, count = is_lateral, 0, 0
+                parameters = [*args, 0.0][:4]
+            for index, value in ((tables_.KINDS, kind), (tables_.LATERAL, int(lateral)),
+                                 (tables_.LEFT, int(left)), (tables_.RIGHT, int(right)),
+                                 (tables_.PARAMETERS, parameters), (tables_.FIRST, first),
+                                 (tables_.COUNT, count)):
+                t[index].append(value)
+        t[tables_.SAMPLES] = samples
+        return tuple(t)
+
+    def tables(self, *, arrays: bool = False) -> tuple:
+        """The irregularities' tables (:mod:`track.irregularity_tables`): lists, or with
+        ``arrays`` numpy copies (integer tables as ``int64``, the parameters ``(n, 4)``) for
+        compiled code."""
+        if not arrays:
+            return self._tables
+        if self._array_tables is None:
+            integer = {tables_.KINDS, tables_.LATERAL, tables_.LEFT, tables_.RIGHT,
+                       tables_.FIRST, tables_.COUNT}
+            copies = [np.asarray(v, dtype=np.int64 if k in integer else float)
+                      for k, v in enumerate(self._tables)]
+            copies[tables_.PARAMETERS] = copies[tables_.PARAMETERS].reshape(-1, 4)
+            self._array_tables = tuple(copies)
+        return self._array_tables
 
     def __len__(self) -> int:
         return len(self._items)
@@ -323,27 +339,7 @@ class RailIrregularities:
         """
         if not self._items:
             return _ZEROS
-        lat_l = vert_l = lat_r = vert_r = 0.0
-        for is_lateral, args, left, right in self._items:
-            if args is None:  # a sampled random irregularity
-                v = is_lateral.at(s)
-                if is_lateral.lateral:
-                    lat_l, lat_r = lat_l + v * left, lat_r + v * right
-                else:
-                    vert_l, vert_r = vert_l + v * left, vert_r + v * right
-            elif is_lateral:
-                v = _kink_scalar(s, *args)
-                if left:
-                    lat_l += v
-                if right:
-                    lat_r += v
-            else:
-                v = _dip_scalar(s, *args)
-                if left:
-                    vert_l += v
-                if right:
-                    vert_r += v
-        return (lat_l, vert_l, lat_r, vert_r)
+        return rail_values(self._tables, s)
 
     def slopes(self, s: float, *, step: float = SLOPE_STEP
                ) -> tuple[float, float, float, float]:
@@ -352,9 +348,7 @@ class RailIrregularities:
         irregularities; the cosine kinks and dips are smooth on this scale)."""
         if not self._items:
             return _ZEROS
-        ahead, behind = self.at(s + step), self.at(s - step)
-        scale = 0.5 / step
-        return tuple([(a - b) * scale for a, b in zip(ahead, behind)])
+        return tables_.slope_values(self._tables, s, step)
 
     def curvatures(self, s: float, *, step: float = SLOPE_STEP
                    ) -> tuple[float, float, float, float]:
@@ -363,9 +357,7 @@ class RailIrregularities:
         sampled irregularities, where the slopes jump between samples)."""
         if not self._items:
             return _ZEROS
-        ahead, here, behind = self.at(s + step), self.at(s), self.at(s - step)
-        scale = 1.0 / (step * step)
-        return tuple([(a - 2.0 * h + b) * scale for a, h, b in zip(ahead, here, behind)])
+        return tables_.curvature_values(self._tables, s, step)
 
     def sample(self, s: float | np.ndarray) -> dict[str, np.ndarray]:
         """Irregularities at many stations.

@@ -3,13 +3,14 @@
 Once per time step the PreStep function of :class:`~vehicle_models.assembly.VehicleModel`
 reads the wheelsets' centres (and the speed driver's point) from the ODE2 coordinates,
 evaluates the track ahead of them (:func:`track.alignment_tables.predicted_frames`), feeds
-the compiled contacts' track frames, the tangential elements' track rows and, for the profile
-contact, both wheels' table feeds at the lateral shift of the predicted position
+the compiled contacts' track frames and rail irregularities
+(:func:`track.irregularity_tables.feed_values`), the tangential elements' track rows and,
+for the profile contact, both wheels' table feeds at the lateral shift of the predicted position
 (:func:`contact.profile_feed.wheelset_feeds`), and checks for divergence and derailment. In
 Python that glue cost about 50 us per step (lists built from arrays, one loop per wheelset;
 measured on the profile case), more than the machine code it calls. :func:`conical_step` and
 :func:`profile_step` do the same arithmetic, in the same order, on arrays: compiled together
-with the two kernels they call (:func:`vehicle_models.native_code.native_module`, ``linked``)
+with the kernels they call (:func:`vehicle_models.native_code.native_module`, ``linked``)
 they are one call per step (:class:`vehicle_models.step_feed.StepFeed`), and they give the same
 floats as the Python PreStep (tested bit for bit).
 
@@ -29,6 +30,7 @@ import math
 from contact.profile_feed import wheelset_feeds
 from track.alignment_tables import (CURRENT_STATION, FRAME_SIZE, LATERAL_OFFSET,
                                     PREDICTED_STATION, predicted_frames)
+from track.irregularity_tables import feed_values
 
 #: Status codes of :func:`conical_step` and :func:`profile_step` (see the module docstring).
 OK, NOT_FINITE, NO_PROJECTION, DERAILED = 0, 1, 2, 3
@@ -53,13 +55,14 @@ def _point(q, qt, index, reference, out):
 
 def _track_rows(tables, q, qt, wheelsets, wheelset_references, elements, element_references,
                 element_slots, step, stations, points, guesses, rows, track_feeds,
-                element_feeds):
+                element_feeds, irregularities, slope_step):
     """The wheelsets' and tangential elements' points, their track rows in one call of
     :func:`track.alignment_tables.predicted_frames` (guessed from ``stations``, the current
     stations of the last step: the wheelsets' slots first, each element's at
-    ``element_slots``), the wheelsets' track frames into the rows of ``track_feeds`` and the
-    elements' feeds into the rows of ``element_feeds``, the current stations back into
-    ``stations``. Returns ``(code, index, count)``: ``count`` points were projected (the
+    ``element_slots``), the wheelsets' track frames and the rail irregularities at their
+    predicted stations (:func:`track.irregularity_tables.feed_values`) into the rows of
+    ``track_feeds`` and the elements' feeds into the rows of ``element_feeds``, the current
+    stations back into ``stations``. Returns ``(code, index, count)``: ``count`` points were projected (the
     elements are left out when one of their points is not finite, as in the Python PreStep)."""
     n = len(wheelsets)
     for w in range(n):
@@ -93,6 +96,7 @@ def _track_rows(tables, q, qt, wheelsets, wheelset_references, elements, element
         feed = track_feeds[w]
         for k in range(FRAME_SIZE):
             feed[k] = row[k]
+        feed_values(irregularities, row[PREDICTED_STATION], slope_step, feed, FRAME_SIZE)
         stations[w] = row[CURRENT_STATION]
     return OK, -1, m
 
@@ -109,7 +113,7 @@ def _derailment(rows, n, limit, fed):
 
 def conical_step(tables, q, qt, wheelsets, wheelset_references, elements, element_references,
                  element_slots, step, stations, points, guesses, rows, track_feeds,
-                 element_feeds, limit):
+                 element_feeds, irregularities, slope_step, limit):
     """One PreStep feed of compiled contacts without a table (the conical contact).
 
     Parameters
@@ -133,8 +137,14 @@ def conical_step(tables, q, qt, wheelsets, wheelset_references, elements, elemen
         Work arrays of one row (element) per wheelset and element: 6, 1 and
         ``track.alignment_tables.ROW_SIZE`` wide.
     track_feeds, element_feeds : numpy.ndarray
-        The contacts' track feed rows (their first ``FRAME_SIZE`` columns are written) and the
-        elements' feed rows (:data:`ELEMENT_FEED_SIZE`), written in place.
+        The contacts' track feed rows (the frame, ``FRAME_SIZE`` columns, and the 12 rail
+        irregularity values after them) and the elements' feed rows
+        (:data:`ELEMENT_FEED_SIZE`), written in place.
+    irregularities : tuple
+        The rail irregularities' tables (``track.RailIrregularities.tables(arrays=True)``).
+    slope_step : float
+        Half-width [m] of their slopes' and curvatures' central differences
+        (``track.irregularities.SLOPE_STEP``).
     limit : float
         Lateral offset of a wheelset from the centreline beyond which it has derailed [m].
 
@@ -145,7 +155,8 @@ def conical_step(tables, q, qt, wheelsets, wheelset_references, elements, elemen
     """
     code, index, m = _track_rows(tables, q, qt, wheelsets, wheelset_references, elements,
                                  element_references, element_slots, step, stations, points,
-                                 guesses, rows, track_feeds, element_feeds)
+                                 guesses, rows, track_feeds, element_feeds, irregularities,
+                                 slope_step)
     if code != OK:
         return code, index, 0.0, 0
     return _derailment(rows, len(wheelsets), limit, m - len(wheelsets))
@@ -153,8 +164,8 @@ def conical_step(tables, q, qt, wheelsets, wheelset_references, elements, elemen
 
 def profile_step(tables, q, qt, wheelsets, wheelset_references, elements, element_references,
                  element_slots, step, stations, points, guesses, rows, track_feeds,
-                 element_feeds, limit, profile_tables, shifts, profile_feeds, patches,
-                 patch_size):
+                 element_feeds, irregularities, slope_step, limit, profile_tables, shifts,
+                 profile_feeds, patches, patch_size):
     """:func:`conical_step` and then the profile contact's table feed: each wheel's lateral
     shift relative to its rail at the wheelset's position predicted at the end of the step,
     ``p + h v``, along the fed frame's lateral axis less that rail's fed lateral irregularity
@@ -165,7 +176,8 @@ def profile_step(tables, q, qt, wheelsets, wheelset_references, elements, elemen
     PreStep."""
     code, index, m = _track_rows(tables, q, qt, wheelsets, wheelset_references, elements,
                                  element_references, element_slots, step, stations, points,
-                                 guesses, rows, track_feeds, element_feeds)
+                                 guesses, rows, track_feeds, element_feeds, irregularities,
+                                 slope_step)
     if code != OK:
         return code, index, 0.0, 0
     n = len(wheelsets)

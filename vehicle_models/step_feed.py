@@ -14,7 +14,9 @@ import numpy as np
 
 from contact import profile_feed
 from contact.profile_wheelset import PATCH_FEED, PATCHES
+from track import irregularity_tables
 from track.alignment_tables import ROW_SIZE
+from track.irregularities import SLOPE_STEP
 from vehicle_models import pre_step_kernels
 from vehicle_models.compiled_contact import CompiledContacts
 from vehicle_models.native_code import native_module
@@ -22,33 +24,38 @@ from vehicle_models.track_ahead import alignment_kernels, projection_error
 
 #: The functions of :mod:`vehicle_models.pre_step_kernels` compiled together.
 KERNELS = ("_point", "_track_rows", "_derailment", "conical_step", "profile_step")
+#: The functions of :mod:`track.irregularity_tables` compiled together.
+IRREGULARITY_KERNELS = ("kink_value", "dip_value", "sampled_value", "rail_values",
+                        "slope_values", "curvature_values", "feed_values")
 
 
 def step_kernels():
     """:mod:`vehicle_models.pre_step_kernels` as machine code, linked to the machine code of
-    :func:`track.alignment_tables.predicted_frames` and
-    :func:`contact.profile_feed.wheelset_feeds`; None without machine code."""
+    :func:`track.alignment_tables.predicted_frames`,
+    :func:`contact.profile_feed.wheelset_feeds` and
+    :func:`track.irregularity_tables.feed_values`; None without machine code."""
     from vehicle_models.contact_kinds.profile import FEED_KERNELS
 
     align = alignment_kernels()
     feeds = native_module(profile_feed, FEED_KERNELS)
-    if not (getattr(align, "machine_code", False) and getattr(feeds, "machine_code", False)):
+    irregularities = native_module(irregularity_tables, IRREGULARITY_KERNELS)
+    if not all(getattr(k, "machine_code", False) for k in (align, feeds, irregularities)):
         return None
     kernels = native_module(pre_step_kernels, KERNELS,
                             linked={"predicted_frames": align.predicted_frames,
-                                    "wheelset_feeds": feeds.wheelset_feeds})
+                                    "wheelset_feeds": feeds.wheelset_feeds,
+                                    "feed_values": irregularities.feed_values})
     return kernels if getattr(kernels, "machine_code", False) else None
 
 
 def step_feed(model) -> StepFeed | None:
     """The model's :class:`StepFeed` (after ``mbs.Assemble()``), or None when the PreStep's
     Python path is to run: no machine code, contacts not in one generic object
-    (``contact_coupling``), a symbolic contact, rail irregularities (fed per wheelset in
-    Python), a tangential element read by ``GetMarkerOutput`` (an offset marker: the
-    couplers)."""
+    (``contact_coupling``), a symbolic contact, a tangential element read by
+    ``GetMarkerOutput`` (an offset marker: the couplers)."""
     if model.contact_coupling != "generic" or not model.solver.machine_code:
         return None
-    if len(model.irregularities) or model.__dict__.get("symbolic_contacts") is not None:
+    if model.__dict__.get("symbolic_contacts") is not None:
         return None
     kind = model.contact_kind
     feeder = kind if isinstance(kind, CompiledContacts) else model.__dict__.get(
@@ -97,7 +104,8 @@ class StepFeed:
                 np.array([ref for _, ref, *_ in located], dtype=float).reshape(m, 3),
                 np.array([slot for _, _, slot, _ in located], dtype=np.int64),
                 float(model.solver.step_s), self.stations, self.points, self.guesses,
-                self.rows, feeder.feed_rows, self.element_feeds, float(limit))
+                self.rows, feeder.feed_rows, self.element_feeds,
+                model.irregularities.tables(arrays=True), SLOPE_STEP, float(limit))
         profile_rows = getattr(feeder, "profile_rows", None)
         if profile_rows is not None:
             args += (feeder.profile.feed_tables(arrays=True), np.zeros((n, 2)), profile_rows,
@@ -132,4 +140,4 @@ class StepFeed:
         return code, index, value
 
 
-__all__ = ["KERNELS", "StepFeed", "step_feed", "step_kernels"]
+__all__ = ["IRREGULARITY_KERNELS", "KERNELS", "StepFeed", "step_feed", "step_kernels"]

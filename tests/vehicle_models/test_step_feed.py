@@ -14,21 +14,41 @@ import pytest
 
 import studies
 import vehicle_models.assembly as assembly
+from studies.simulation import resolve_case
 from vehicle_models import pre_step_kernels
 
 pytest.importorskip("numba")
 
+#: Rail irregularities of every kind on both rails from the start station on (added to the
+#: profile track): a random lateral one on both rails, a lateral kink on the right rail, dips
+#: on the left rail.
+IRREGULARITIES = [
+    {"type": "random", "rail": "both", "direction": "lateral",
+     "spectrum": "ERRI-B176-low-alignment", "seed": 11, "start": 80.0, "length": 200.0,
+     "step": 0.25},
+    {"type": "lateral_cosine_kink", "rail": "right", "start": 95.0, "length": 4.0,
+     "amplitude": 0.003},
+    {"type": "periodic_dip", "rail": "left", "period": 2.0, "start": 90.5, "length": 0.8,
+     "depth": 0.001}]
+
 #: Cases the machine-code feed covers: the conical compiled contact with the speed driver's
-#: tangential feed, and the profile contact; both started centred in the transition curve, so
-#: that the first steps throw the leading wheelset onto its flange (feeds far from steady).
+#: tangential feed and the profile contact, on smooth and on irregular rails (the shipped
+#: ERRI low-level track; the profile track with :data:`IRREGULARITIES`); all started centred
+#: in the transition curve, so that the first steps throw the leading wheelset onto its
+#: flange (feeds far from steady).
 CASES = {
     "conical": ("uz_highspeed_2axle", "curve_R350_h150", 100.0, 90.0),
     "profile": ("manchester_vehicle1", "curve_R600_h150_1435", 120.0, 90.0),
+    "conical_irregular": ("uz_highspeed_2axle", "curve_R350_h150_erri_low", 100.0, 90.0),
+    "profile_irregular": ("manchester_vehicle1", "curve_R600_h150_1435", 120.0, 90.0),
 }
 
 
 def _run(monkeypatch, case: str, *, python: bool, duration_s: float = 0.3, **options):
     vehicle, track, speed, station = CASES[case]
+    if case == "profile_irregular":
+        vehicle, track = resolve_case(vehicle, track)
+        track = {**track, "irregularities": IRREGULARITIES}
     with monkeypatch.context() as patch:
         if python:
             patch.setattr(assembly, "step_feed", lambda model: None)
@@ -38,8 +58,9 @@ def _run(monkeypatch, case: str, *, python: bool, duration_s: float = 0.3, **opt
 
 
 @pytest.mark.parametrize("case, options", [
-    ("conical", {}), ("profile", {}),
-    ("conical", {"element_functions": "python"})], ids=["conical", "profile", "no_elements"])
+    ("conical", {}), ("profile", {}), ("conical_irregular", {}), ("profile_irregular", {}),
+    ("conical", {"element_functions": "python"})],
+    ids=["conical", "profile", "conical_irregular", "profile_irregular", "no_elements"])
 def test_machine_code_feed_runs_as_the_python_feed_bit_for_bit(monkeypatch, case, options):
     """``no_elements``: the speed driver in Python projects its own point at every call, so
     the feed has no tangential element to feed."""
@@ -80,14 +101,15 @@ def test_a_derailment_stops_both_paths_alike(monkeypatch):
 def _kernel_arguments(q):
     """One wheelset on a straight alignment along x (from the machine code's own tables),
     no tangential element: the arguments of ``conical_step``."""
-    from track import Alignment
+    from track import Alignment, RailIrregularities
 
     alignment = Alignment([{"type": "straight", "length": 100.0}], 1.5)
     n = 1
     return (alignment.tables(arrays=True), q, np.zeros_like(q), np.array([0]),
             np.array([[10.0, 0.0, 0.5]]), np.zeros(0, dtype=np.int64), np.zeros((0, 3)),
             np.zeros(0, dtype=np.int64), 0.002, np.array([10.0]), np.zeros((n, 6)),
-            np.zeros(n), np.zeros((n, 24)), np.zeros((n, 33)), np.zeros((0, 7)))
+            np.zeros(n), np.zeros((n, 24)), np.zeros((n, 33)), np.zeros((0, 7)),
+            RailIrregularities([]).tables(arrays=True), 1.0e-3)
 
 
 @pytest.mark.parametrize("y, limit, expected", [(0.004, 0.01, pre_step_kernels.OK),
