@@ -229,7 +229,9 @@ def _jacobian_source(count: int, start: int, sizes: tuple[int, ...]) -> str:
     ``minimumCoordinateSize``).
 
     The same floats as Exudyn's numerical differentiation of the object (its
-    ``CSystem::JacobianODE2RHS`` on an object without a Jacobian function, Exudyn 1.11-1.13):
+    ``CSystem::JacobianODE2RHS`` on an object without a Jacobian function, as read in the
+    source of Exudyn 1.11; with 1.13.6 the runs are the same bit for bit, which
+    ``tests/vehicle_models/test_compiled_contact.py`` checks against Exudyn's own):
     of the left-hand side ``0 - F``, one-sided, column by column, the coordinate raised by
     ``rel max(minimum, |q_c|)`` (no reference coordinates in the step), the column
     ``((1 / eps) (-f)) (lhs0 - lhs1)``, then the rates' columns added likewise with ``f_t``
