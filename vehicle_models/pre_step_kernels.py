@@ -174,12 +174,13 @@ def profile_step(tables, q, qt, wheelsets, wheelset_references, elements, elemen
     (:func:`contact.profile_feed.wheelset_feeds` of ``profile_tables`` with ``patches``
     patches of ``patch_size`` floats); the derailment check comes last, as in the Python
     PreStep."""
-    code, index, m = _track_rows(tables, q, qt, wheelsets, wheelset_references, elements,
-                                 element_references, element_slots, step, stations, points,
-                                 guesses, rows, track_feeds, element_feeds, irregularities,
-                                 slope_step)
+    code, index, value, fed = conical_step(tables, q, qt, wheelsets, wheelset_references,
+                                           elements, element_references, element_slots, step,
+                                           stations, points, guesses, rows, track_feeds,
+                                           element_feeds, irregularities, slope_step,
+                                           math.inf)  # no derailment yet
     if code != OK:
-        return code, index, 0.0, 0
+        return code, index, value, fed
     n = len(wheelsets)
     for w in range(n):
         p = points[w]
@@ -191,7 +192,7 @@ def profile_step(tables, q, qt, wheelsets, wheelset_references, elements, elemen
         shifts[w, 0] = offset - feed[21]
         shifts[w, 1] = offset - feed[23]
     wheelset_feeds(profile_tables, shifts[:n], profile_feeds, patches, patch_size)
-    return _derailment(rows, n, limit, m - n)
+    return _derailment(rows, n, limit, fed)
 
 
 __all__ = ["DERAILED", "ELEMENT_FEED_SIZE", "NOT_FINITE", "NO_PROJECTION", "OK",
