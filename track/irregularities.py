@@ -36,7 +36,7 @@ from typing import Any
 import numpy as np
 
 from . import irregularity_tables as tables_
-from .irregularity_tables import dip_value, kink_value, rail_values, sampled_value
+from .irregularity_tables import dip_value, kink_value, rail_values
 from .random_irregularity import random_irregularity
 
 __all__ = ["lateral_cosine_kink", "periodic_dip", "RailIrregularities"]
@@ -152,7 +152,9 @@ _KINDS: dict[str, tuple[tuple[str, ...], dict[str, float]]] = {
 
 
 class _Sampled:
-    """A sampled irregularity, interpolated linearly (scalar fast path)."""
+    """A sampled irregularity: its samples, interpolated linearly (at a station by
+    :func:`track.irregularity_tables.sampled_value` on the tables of :class:`RailIrregularities`,
+    at many by :meth:`sample`)."""
 
     def __init__(self, *, direction: str, spectrum: str, seed: int, start: float, length: float,
                  step: float, min_wavelength: float, max_wavelength: float,
@@ -175,11 +177,9 @@ class _Sampled:
         self.step = float(step)
         self.values = [float(v) for v in values * ramp]
 
-    def at(self, s: float) -> float:
-        return sampled_value(s, self.start, self.step, self.values, 0, len(self.values))
-
     def sample(self, s: np.ndarray) -> np.ndarray:
-        """:meth:`at` at many stations, with the same operations (the same floats)."""
+        """The irregularity at many stations, with the operations of
+        :func:`track.irregularity_tables.sampled_value` (the same floats)."""
         values = self.__dict__.get("_array")
         if values is None:
             values = self._array = np.asarray(self.values)

@@ -330,6 +330,15 @@ def numerical_differentiation_steps() -> tuple[float, float]:
     return float(settings.relativeEpsilon), float(settings.minimumCoordinateSize)
 
 
+def model_compiled_contacts(model) -> CompiledContacts | None:
+    """The model's compiled contacts if it has them: its contact kind itself (the profile
+    kind) or the conical kind's :func:`compiled_contacts` when they were built; else None."""
+    kind = model.contact_kind
+    if isinstance(kind, CompiledContacts):
+        return kind
+    return model.__dict__.get("compiled_contacts")
+
+
 def compiled_contacts(model) -> CompiledContacts:
     """The model's :class:`CompiledContacts` (created on first use)."""
     feeder = model.__dict__.get("compiled_contacts")
@@ -344,9 +353,7 @@ def contact_code(model) -> str:
     not traced (``python``, ``symbolic``)."""
     from vehicle_models.native_code import code_of
 
-    kind = model.contact_kind
-    feeder = kind if isinstance(kind, CompiledContacts) else model.__dict__.get(
-        "compiled_contacts")
+    feeder = model_compiled_contacts(model)
     if feeder is None or not feeder.laws:
         return model.solver.contact_functions
     codes = sorted({code_of(law) for law in feeder.laws})

@@ -18,7 +18,7 @@ from track import irregularity_tables
 from track.alignment_tables import ROW_SIZE
 from track.irregularities import SLOPE_STEP
 from vehicle_models import pre_step_kernels
-from vehicle_models.compiled_contact import CompiledContacts
+from vehicle_models.compiled_contact import CompiledContacts, model_compiled_contacts
 from vehicle_models.native_code import native_module
 from vehicle_models.track_ahead import alignment_kernels, projection_error
 
@@ -57,9 +57,7 @@ def step_feed(model) -> StepFeed | None:
         return None
     if model.__dict__.get("symbolic_contacts") is not None:
         return None
-    kind = model.contact_kind
-    feeder = kind if isinstance(kind, CompiledContacts) else model.__dict__.get(
-        "compiled_contacts")
+    feeder = model_compiled_contacts(model)
     if feeder is None or feeder.feed_rows is None:
         return None
     located = model.tangential_feed.located()

@@ -78,7 +78,8 @@ _PACKED = (len(_JOINT_INPUTS), (len(_FEED_INPUTS), len(_PROFILE_INPUTS)))
 def generalised_profile_law(params, joint_rows: tuple):
     """:func:`vehicle_models.compiled_contact.generalised_law` of the profile connector: every
     wheelset's profile contact from their nodes' coordinates in one machine-code call (cached
-    on ``params``), or None without machine code."""
+    per parameter set: :func:`~vehicle_models.native_code.law_cache`), or None without
+    machine code."""
     return generalised_machine_law(
         params, ("generalised profile", joint_rows),
         lambda: _traced_profile_connector(params, joint_rows, spin=False), _PACKED)
