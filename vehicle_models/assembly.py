@@ -45,6 +45,7 @@ from vehicle_models.joint_frames import AXLE_TO_JOINT_Z, joint_load, joint_state
 from vehicle_models.layout import GRAVITY, Layout, vehicle_layout
 from vehicle_models.pre_step_kernels import DERAILED, NOT_FINITE
 from vehicle_models.solver_settings import SolverSettings
+from vehicle_models.steering_linkage import SteeringUpdate
 from vehicle_models.step_feed import step_feed
 from vehicle_models.initial_state import InitialState
 from vehicle_models.element_functions import (FEED_SIZE, TangentialFeed, axlebox_stop_law,
@@ -234,6 +235,8 @@ class VehicleModel:
         #: the PreStep's machine-code feed (:func:`vehicle_models.step_feed.step_feed`; None
         #: until the first step, False when the Python path runs)
         self._step_feed = None
+        #: the PreStep's steering set-point update (planned at the first step)
+        self._steering_update: SteeringUpdate | None = None
         try:
             supports = track_support_parameters(track)
         except ValueError as err:
@@ -606,43 +609,13 @@ class VehicleModel:
 
         return tangential
 
-    @staticmethod
-    def _relative_yaw(ra: np.ndarray, rb: np.ndarray) -> float:
-        """Yaw [rad] of the lateral axis of the body with rotation matrix ``rb`` relative to
-        the axes of the body with ``ra`` (body axes to global, 3x3)."""
-        lat_b, x_a, y_a = rb[:, 1].tolist(), ra[:, 0].tolist(), ra[:, 1].tolist()
-        return math.atan2(-(lat_b[0] * x_a[0] + lat_b[1] * x_a[1] + lat_b[2] * x_a[2]),
-                          lat_b[0] * y_a[0] + lat_b[1] * y_a[1] + lat_b[2] * y_a[2])
-
     def _update_steering(self, t: float) -> None:
-        st = self.vehicle["steering"]
-        dt = t - self.state.__dict__.get("_steer_time", t)
-        self.state.__dict__["_steer_time"] = t
-        frames = self.frame_names
-        forced = self.steering_mode == "forced"
-        bogie = dict(zip(self.wheelset_names, self.layout.wheelset_bogie))
-        # the rotations the mode needs, each read once per step (each read allocates in
-        # Exudyn): the frames' and the car body's (forced), the frames' and the wheelsets'
-        rotation = {name: self.node_rotation(name)
-                    for name in ((*frames, "car_body") if forced
-                                 else (*self.wheelset_names, *frames))}
-        if not forced:  # each wheelset's yaw relative to its frame
-            relative = {ws: self._relative_yaw(rotation[frames[ib]], rotation[ws])
-                        for ws, ib in bogie.items()}
-        for ws, link in self.steering_links.items():
-            ib = bogie[ws]
-            if not forced:  # self-steering: minus the other wheelsets' yaw on the frame
-                target = -sum(relative[w] for w, b in bogie.items() if b == ib and w != ws)
-            else:
-                # radial position: wheelset yaw to frame dx/R, frame yaw to body x_b/R
-                target = (st["gain"] * link["dx"] / self.layout.bogie_x[ib]
-                          * self._relative_yaw(rotation["car_body"], rotation[frames[ib]]))
-            lag = st["lag_s"] if self.steering_mode == "forced" else 0.0
-            link["command"] += (target - link["command"]) * (min(1.0, dt / lag) if lag > 0.0
-                                                             else 1.0)
-            offset = [0.0] * 6
-            offset[4] = -link["command"]
-            self.mbs.SetObjectParameter(link["object"], "offset", offset)
+        """The steering links' set points (:class:`vehicle_models.steering_linkage.
+        SteeringUpdate`, planned at the first step)."""
+        update = self._steering_update
+        if update is None:
+            update = self._steering_update = SteeringUpdate(self)
+        update(t)
 
     def _update_tilt(self, t: float) -> None:
         frame = self.nodes[self.frame_names[0]]
