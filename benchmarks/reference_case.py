@@ -34,10 +34,13 @@ largest difference to the default one and the accuracy table: ``default``, ``dyn
 ``curving`` against ``reference``, the steady curving means over the circular curve
 (``studies.metrics.steady_curve_mask``) of the leading wheelset's flange force, Y, Q,
 lateral displacement and yaw within 0.1 %, the peak flange force and Y/Q within 1 %
-(issue 15). Wall times on a shared machine are inflated by the other processes; the CPU
-times are the comparable numbers. Usage::
+(issue 15), and each target of issue 15 (:data:`TARGETS`) as met or missed. Wall times on a
+shared machine are inflated by the other processes (on this project's 2-core host by up to 2x
+within minutes); ``--repeat N`` runs every variant N times, in turn, and reports the fastest
+run (:func:`fastest`) with the ratios of all. Usage::
 
     python benchmarks/reference_case.py [--duration-s 20] [--variants default,reference]
+                                        [--repeat N]
     python benchmarks/reference_case.py --only VARIANT [--options JSON]
 """
 
@@ -87,6 +90,17 @@ VARIANTS = {**{k: v[0] for k, v in EXUDYN.items()}, "lagrange": "Lagrange model 
 #: contact point's lead they take minutes per simulated second; run them with
 #: ``--variants default,symbolic --duration-s 2``).
 DEFAULT_VARIANTS = tuple(v for v in VARIANTS if v != "symbolic")
+
+
+#: Targets of issue 15: largest solve wall time per simulated second, per variant.
+TARGETS = {"default": 0.08, "curving": 0.04, "profile": 0.12}
+
+
+def fastest(runs: list[dict]) -> dict:
+    """The run of a variant with the shortest solve wall time: on a shared machine the best
+    estimate of its time on a quiet one (other processes only ever add time; the advice of
+    Python's ``timeit`` documentation, ``Timer.repeat``)."""
+    return min(runs, key=lambda r: r["solve_s"])
 
 
 def _peak_mb() -> float:
@@ -193,6 +207,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--duration-s", type=float, default=20.0)
     parser.add_argument("--speed-kmh", type=float, default=100.0)
+    parser.add_argument("--repeat", type=int, default=1,
+                        help="runs per variant (in turn); the fastest is reported")
     parser.add_argument("--only", choices=sorted(VARIANTS), default=None,
                         help="run one variant in this process and print it as JSON")
     parser.add_argument("--variants", default=",".join(DEFAULT_VARIANTS),
@@ -206,6 +222,8 @@ def main() -> None:
         print(json.dumps(run_variant(args.only, args.duration_s, args.speed_kmh, args.series,
                                      options)))
         return
+    if args.repeat < 1:
+        parser.error(f"--repeat: expected a positive number of runs, got {args.repeat}")
     chosen = [v for v in args.variants.split(",") if v]
     unknown = sorted(set(chosen) - set(VARIANTS))
     if unknown:
@@ -216,10 +234,15 @@ def main() -> None:
           f"{os.getloadavg()[0]:.2f}")
     print(f"case: {VEHICLE} on {TRACK}, {args.speed_kmh:g} km/h, {args.duration_s:g} s "
           f"(profile: {PROFILE_CASE[0]} on {PROFILE_CASE[1]}, {PROFILE_CASE[2]:g} km/h)")
-    results = {}
+    # --repeat: the variants in turn, so that a slow minute of the host hits all alike
+    runs: dict[str, list[dict]] = {variant: [] for variant in chosen}
+    for _ in range(args.repeat):
+        for variant in chosen:
+            runs[variant].append(_run_in_subprocess(variant, args,
+                                                    os.path.join(tmp, f"{variant}.npz")))
+    results = {variant: fastest(rs) for variant, rs in runs.items()}
     for variant in chosen:
-        r = results[variant] = _run_in_subprocess(variant, args,
-                                                  os.path.join(tmp, f"{variant}.npz"))
+        r = results[variant]
         sim = r["simulated_s"]
         extra = (f", max flange force {r['max_flange_force_N'] / 1e3:.2f} kN"
                  if r.get("max_flange_force_N") is not None else "")
@@ -227,12 +250,21 @@ def main() -> None:
         if newton and newton["time_steps"]:
             extra += (f", Newton {newton['steps'] / newton['time_steps']:.2f} iterations/step, "
                       f"{newton['jacobians']} Jacobians")
+        if args.repeat > 1:
+            ratios = sorted(x["solve_s"] / x["simulated_s"] for x in runs[variant])
+            extra += (f"; fastest of {args.repeat} runs, wall/simulated of all "
+                      f"{', '.join(f'{x:.3f}' for x in ratios)}")
         print(f"{VARIANTS[variant]:46s} {r['status']}, simulated {sim:.1f} s: solve "
               f"{r['solve_s']:6.2f} s wall, {r['solve_cpu_s']:6.2f} s CPU -> wall/simulated "
               f"{r['solve_s'] / sim:.3f}, CPU/simulated {r['solve_cpu_s'] / sim:.3f} (with the "
               f"model build {r['run_s'] / sim:.3f} wall; with post-processing "
               f"{r['total_s'] / sim:.3f} wall, {r['total_cpu_s'] / sim:.3f} CPU);"
               f" peak memory {r['peak_mb']:.0f} MB{extra}")
+    targets = [(v, results[v]["solve_s"] / results[v]["simulated_s"], TARGETS[v])
+               for v in chosen if v in TARGETS]
+    if targets:
+        print("targets of issue 15 (wall/simulated): " + ", ".join(
+            f"{v} {x:.3f} <= {t:g} {'met' if x <= t else 'MISSED'}" for v, x, t in targets))
     ratio = {k: r["solve_cpu_s"] / r["simulated_s"] for k, r in results.items()}
     if "lagrange" in ratio:
         print("CPU ratios: " + ", ".join(f"{k} / lagrange = {ratio[k] / ratio['lagrange']:.2f}"
