@@ -290,8 +290,10 @@ def percentiles(values, *, levels: Sequence[float] = SECTION_PERCENTILES) -> dic
     """``{"p0.15": ..., "p50": ..., "p99.85": ...}`` of the values (:data:`PERCENTILE_METHOD`)."""
     v = np.asarray(values, dtype=float)
     v = v[np.isfinite(v)]
-    return {f"p{level:g}": (float(np.percentile(v, level, method=PERCENTILE_METHOD))
-                            if v.size else None) for level in levels}
+    levels = list(levels)
+    found = (np.percentile(v, levels, method=PERCENTILE_METHOD).tolist() if v.size and levels
+             else [None] * len(levels))  # all levels in one call: the same floats, one sort
+    return {f"p{level:g}": value for level, value in zip(levels, found)}
 
 
 def floor_positions(table: Mapping) -> list[str]:

@@ -230,8 +230,12 @@ class VehicleModel:
         #: Exudyn's recordings of the symbolic element functions, in the order built (kept
         #: alive with the model; ``symbolic_functions.evaluate_recorded`` evaluates them).
         self.element_recordings: list[dict] = []
-        self._position_indices: list[int] = []  # ODE2 index of each wheelset node (Assemble)
-        self._position_references: list[list[float]] = []  # their reference positions
+        #: ODE2 index of each wheelset node's first coordinate (set by ``mbs.Assemble``), in
+        #: the order of :attr:`wheelset_names`
+        self.position_indices: list[int] = []
+        #: reference position [m] of each wheelset node: its centre is this plus
+        #: ``q[i:i + 3]`` of the ODE2 coordinates
+        self.position_references: list[list[float]] = []
         #: the PreStep's machine-code feed (:func:`vehicle_models.step_feed.step_feed`; None
         #: until the first step, False when the Python path runs)
         self._step_feed = None
@@ -412,13 +416,13 @@ class VehicleModel:
         mbs.SetPreStepUserFunction(self._pre_step)
         with exudyn_console_off():
             mbs.Assemble()
-        self._position_indices = [mbs.GetNodeODE2Index(self.nodes[name])
+        self.position_indices = [mbs.GetNodeODE2Index(self.nodes[name])
                                   for name in self.wheelset_names]
         # reference positions of the wheelset nodes: the PreStep function adds them to the
         # current coordinates (Exudyn 1.13.6's GetODE2CoordinatesTotal corrupts the heap of
         # systems with more than 99 ODE2 coordinates, e.g. 4 bogies of 3 wheelsets: issue 14)
         reference = mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Reference)
-        self._position_references = [reference[i:i + 3].tolist() for i in self._position_indices]
+        self.position_references = [reference[i:i + 3].tolist() for i in self.position_indices]
         self.tangential_feed.locate(mbs, reference)
 
     def _stage(self, section: str) -> tuple[dict, tuple, tuple]:
@@ -821,7 +825,7 @@ class VehicleModel:
                 return self._derailed(t, index, value)
             return True
         positions = []
-        for i, ref in zip(self._position_indices, self._position_references):
+        for i, ref in zip(self.position_indices, self.position_references):
             q = current[i:i + 3].tolist()  # floats, not numpy's (several times slower)
             p = [q[0] + ref[0], q[1] + ref[1], q[2] + ref[2]]
             if not math.isfinite(p[0] + p[1] + p[2]):  # a nan or inf stays in the sum
@@ -838,7 +842,7 @@ class VehicleModel:
         # in one call
         groups = []
         if fed:
-            velocities = [rates[i:i + 3].tolist() for i in self._position_indices]
+            velocities = [rates[i:i + 3].tolist() for i in self.position_indices]
             if kind.ahead:
                 groups.append(([[*p, *v] for p, v in zip(positions, velocities)],
                                state.stations[:len(positions)]))

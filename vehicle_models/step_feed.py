@@ -96,8 +96,8 @@ class StepFeed:
         self.rows = np.zeros((n + m, ROW_SIZE))
         self.guesses = np.zeros(n + m)
         limit = model.contact.flange_clearance + model.solver.derailment_lateral_m
-        args = (np.array(model._position_indices, dtype=np.int64),
-                np.array(model._position_references, dtype=float).reshape(n, 3),
+        args = (np.array(model.position_indices, dtype=np.int64),
+                np.array(model.position_references, dtype=float).reshape(n, 3),
                 np.array([i for i, *_ in located], dtype=np.int64),
                 np.array([ref for _, ref, *_ in located], dtype=float).reshape(m, 3),
                 np.array([slot for _, _, slot, _ in located], dtype=np.int64),
