@@ -13,21 +13,29 @@ Each steering wheelset has a yaw spring to its bogie frame whose set point (the 
   yaw and leaves the radial, opposite yaw free.
 
 :class:`SteeringUpdate` plans the reads once and then, per step, reads only the rotation
-matrices its mode needs (one ``GetNodeOutput`` each) and computes with floats. It gives the
-same floats as the former per-step code (dicts of numpy matrices): tested by hashing runs.
+matrices its mode needs (one ``GetNodeOutput`` each) and computes with floats. When it
+replaced the former per-step code (dicts of numpy matrices) it gave the same floats: runs of
+both modes on the 2- and 3-axle vehicles hashed alike. ``tests/vehicle_models/
+test_steering_linkage.py`` checks it against exact constructions.
 
 References
 ----------
-.. [1] Seed 000 of this project (high-speed vehicle with radial steering), section 3 and
-   Fig. 5: the standard, the self-steering (RSASW) and the forced-steering (SFIWS) undercarriage.
+.. [1] Seed 000 of this project, "Determination of the effectiveness of the application of
+   radial wheel pair installation and body tilt on high-speed vehicles when driving on curved
+   sections of the track", section 5.2 and Fig. 5 (the standard undercarriage, radial
+   self-adjustment RSASW, forced adjustment SFIWS) and conclusion 2.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import exudyn as exu
+
+if TYPE_CHECKING:  # the model imports this module
+    from vehicle_models.assembly import VehicleModel
 
 _ROTATION = exu.OutputVariableType.RotationMatrix
 
@@ -83,7 +91,7 @@ class SteeringUpdate:
     permutations, ``AXLE_TO_JOINT_Z``) it is exact, as numpy's matrix product was.
     """
 
-    def __init__(self, model) -> None:
+    def __init__(self, model: VehicleModel) -> None:
         st = model.vehicle["steering"]
         self.model = model
         self.forced = model.steering_mode == "forced"
@@ -105,7 +113,8 @@ class SteeringUpdate:
             else:
                 others = tuple(w for w, b in bogie.items() if b == ib and w != ws)
                 self.links.append((link, frames[ib], None, others))
-        self.bogie = {ws: frames[ib] for ws, ib in bogie.items()}
+        #: the frame of each wheelset
+        self.frame_of = {ws: frames[ib] for ws, ib in bogie.items()}
 
     def __call__(self, t: float) -> None:
         """Set every link's set point for the step starting at time ``t`` [s]."""
@@ -121,15 +130,15 @@ class SteeringUpdate:
             forward_body, lateral_body = axes["car_body"]
         else:  # each wheelset's yaw relative to its frame
             relative = {ws: relative_yaw(*axes[frame], axes[ws][1])
-                        for ws, frame in self.bogie.items()}
+                        for ws, frame in self.frame_of.items()}
         lag = self.lag_s
-        gain = min(1.0, dt / lag) if lag > 0.0 else 1.0
+        share = min(1.0, dt / lag) if lag > 0.0 else 1.0  # of the rest, reached in this step
         for link, frame, factor, others in self.links:
             if self.forced:  # radial position: the frame's yaw to the body scaled
                 target = factor * relative_yaw(forward_body, lateral_body, axes[frame][1])
             else:  # minus the other wheelsets' yaw on the frame
                 target = -sum(relative[w] for w in others)
-            link["command"] += (target - link["command"]) * gain
+            link["command"] += (target - link["command"]) * share
             offset = [0.0] * 6
             offset[4] = -link["command"]
             mbs.SetObjectParameter(link["object"], "offset", offset)
