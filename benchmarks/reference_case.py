@@ -127,10 +127,10 @@ def run_variant(variant: str, duration: float, speed_kmh: float, series: str | N
         finally:
             solve_cpu[0] += time.process_time() - cpu
             solve_wall[0] += time.perf_counter() - wall
-            it = self.mbs.sys["dynamicSolver"].it
-            newton["steps"] += it.newtonStepsCount
-            newton["jacobians"] += it.newtonJacobiCount
-            newton["time_steps"] += it.currentStepIndex - 1
+            stats = self.newton_statistics  # summed over a run's stretches of steps
+            newton["steps"] += stats.get("iterations", 0)
+            newton["jacobians"] += stats.get("jacobians", 0)
+            newton["time_steps"] += stats.get("time_steps", 0)
 
     VehicleModel.solve = timed_solve
     start = time.perf_counter()

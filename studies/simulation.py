@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 import time
@@ -73,7 +74,8 @@ def _step_policy(veh: dict, trk: dict, speed_kmh: float, initial_lateral_m: floa
                  initial_station_m: float, initial_state: str, solver_options: dict) -> dict:
     """The run's step and Newton tolerance: the caller's, or chosen from the case
     (:func:`vehicle_models.solver_settings.case_step_policy`) when neither is given."""
-    if "step_s" in solver_options or "newton_relative_tolerance" in solver_options:
+    if any(k in solver_options for k in ("step_s", "newton_relative_tolerance",
+                                         "coarse_step_s")):
         defaults = SolverSettings()
         return {"step_s": solver_options.get("step_s", defaults.step_s),
                 "newton_relative_tolerance": solver_options.get(
@@ -143,14 +145,16 @@ def simulate(vehicle: str | os.PathLike | Mapping, track: str | os.PathLike | Ma
         (:func:`studies.metrics.wheelset_acceleration_indicators`).
     **solver_options
         Fields of :class:`vehicle_models.SolverSettings` (``step_s``, ``output_step_s``,
-        ``spectral_radius``, ``progress``, ...). Given neither ``step_s`` nor
-        ``newton_relative_tolerance``, both are chosen from the case
+        ``spectral_radius``, ``progress``, ...). Given none of ``step_s``,
+        ``newton_relative_tolerance`` and ``coarse_step_s``, they are chosen from the case
         (:func:`vehicle_models.solver_settings.case_step_policy`: 5 ms and 1e-3 for a smooth
-        quasi-static case, 1.25 ms and 1e-3 with the profile contact (1e-4 with anything
-        else dynamic), 1 ms and 1e-4 over
-        rail-joint dips, 2 ms and 1e-4 otherwise); ``summary["step_policy"]`` records the
-        choice (``step_s``, ``newton_relative_tolerance``, ``policy``: ``quasi_static``,
-        ``dynamic`` or ``given``, and the ``reason`` of a dynamic one).
+        quasi-static case, 1.25 ms and 1e-3 with the profile contact, 2.5 ms away from the
+        alignment's kinks (1e-4 and 1.25 ms throughout with anything else dynamic), 1 ms and
+        1e-4 over rail-joint dips, 2 ms and 1e-4 otherwise); ``summary["step_policy"]``
+        records the choice (``step_s``, ``newton_relative_tolerance``, ``policy``:
+        ``quasi_static``, ``dynamic`` or ``given``, the ``reason`` of a dynamic one and, with a
+        coarse step, ``coarse_step_s`` and the ``schedule``: ``[start, end, step]`` [s] of
+        each stretch, :func:`vehicle_models.solver_settings.step_schedule`).
 
     Returns
     -------
@@ -178,7 +182,8 @@ def simulate(vehicle: str | os.PathLike | Mapping, track: str | os.PathLike | Ma
     step_policy = _step_policy(veh, trk, speed_kmh, initial_lateral_m, initial_station_m,
                                initial_state, solver_options)
     solver = SolverSettings(**{**solver_options, **{
-        k: step_policy[k] for k in ("step_s", "newton_relative_tolerance")}})
+        k: step_policy[k] for k in ("step_s", "newton_relative_tolerance", "coarse_step_s")
+        if k in step_policy}})
     start = time.perf_counter()
     # wheel and rail profiles: the contact kind "profile"; a profiled wheel on a track without
     # a rail profile runs with the vehicle's conical keys (summary "contact_kind")
@@ -194,7 +199,8 @@ def simulate(vehicle: str | os.PathLike | Mapping, track: str | os.PathLike | Ma
     if initial_state == "equilibrium" and starts_off_straight(
             trk, veh, initial_station=initial_station_m):
         try:
-            settled = settled_state(veh, trk, speed=speed_kmh * KMH, solver=solver,
+            settled = settled_state(veh, trk, speed=speed_kmh * KMH,
+                                    solver=dataclasses.replace(solver, coarse_step_s=None),
                                     initial_station=initial_station_m,
                                     initial_lateral=initial_lateral_m,
                                     contact_table=contact_table)
@@ -222,7 +228,8 @@ def simulate(vehicle: str | os.PathLike | Mapping, track: str | os.PathLike | Ma
         "initial_state": start_info,
         "initial_state_wall_time_s": 0.0 if settled is None else settled.wall_time_s,
         "contact_kind": model.contact_kind.name,
-        "step_policy": step_policy,
+        "step_policy": ({**step_policy, "schedule": [list(x) for x in model.step_schedule]}
+                        if len(model.step_schedule) > 1 else step_policy),
         "contact_machine_code": contact_code(model),
         "contact_coupling": model.contact_coupling,
         "pre_step_code": model.pre_step_code,

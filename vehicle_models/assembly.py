@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import contextlib
 import copy
+import dataclasses
 import math
 import sys
 import warnings
@@ -44,7 +45,7 @@ from vehicle_models.contact_kinds import contact_kind
 from vehicle_models.joint_frames import AXLE_TO_JOINT_Z, joint_load, joint_state
 from vehicle_models.layout import GRAVITY, Layout, vehicle_layout
 from vehicle_models.pre_step_kernels import DERAILED, NOT_FINITE
-from vehicle_models.solver_settings import SolverSettings
+from vehicle_models.solver_settings import SolverSettings, alignment_kinks, step_schedule
 from vehicle_models.steering_linkage import SteeringUpdate
 from vehicle_models.step_feed import step_feed
 from vehicle_models.initial_state import InitialState
@@ -85,6 +86,18 @@ WINDOW_CONTRACTIVITY = 0.5
 
 #: Largest mismatch between a wheelset's design rail-centre distance and the track's [m].
 GAUGE_TOLERANCE = 0.01
+
+
+def on_sampling_grid(data: np.ndarray, period: float) -> np.ndarray:
+    """The rows of sensor ``data`` (time in column 0 [s]) at multiples of ``period`` [s], each
+    instant once: a run in stretches (:meth:`VehicleModel.solve`) also records the first step
+    of every stretch."""
+    ticks = data[:, 0] / period
+    on_grid = np.abs(ticks - np.round(ticks)) < 1.0e-6
+    data = data[on_grid]
+    keep = np.ones(len(data), dtype=bool)
+    keep[1:] = np.diff(np.round(data[:, 0] / period)) > 0
+    return data[keep]
 
 
 @contextlib.contextmanager
@@ -239,6 +252,11 @@ class VehicleModel:
         #: the PreStep's machine-code feed (:func:`vehicle_models.step_feed.step_feed`; None
         #: until the first step, False when the Python path runs)
         self._step_feed = None
+        #: the stretches ``(start, end, step)`` [s] of the last :meth:`solve`
+        self.step_schedule: tuple = ()
+        #: time steps, Newton iterations and Jacobians of the last :meth:`solve`, summed over
+        #: its stretches
+        self.newton_statistics: dict[str, int] = {}
         #: the PreStep's steering set-point update (planned at the first step)
         self._steering_update: SteeringUpdate | None = None
         try:
@@ -913,14 +931,84 @@ class VehicleModel:
             ss.displayStatistics = False
         return ss
 
+    def step_schedule_for(self, duration: float) -> tuple:
+        """The stretches ``(start, end, step)`` [s] of a run of ``duration`` seconds: one at
+        ``solver.step_s`` without a ``coarse_step_s``, else
+        :func:`vehicle_models.solver_settings.step_schedule` from the alignment's kinks,
+        the body's start station and speed and the outermost wheelsets."""
+        sol = self.solver
+        if sol.coarse_step_s is None or sol.coarse_step_s == sol.step_s:
+            return ((0.0, float(duration), sol.step_s),)
+        x = self.layout.wheelset_x
+        return step_schedule(alignment_kinks(self.alignment.segments_table()),
+                             start_station_m=self.initial_station, speed_mps=self.speed,
+                             duration_s=float(duration), front_m=max(x), rear_m=min(x),
+                             step_s=sol.step_s, coarse_step_s=sol.coarse_step_s,
+                             period_s=sol.output_step_s)
+
+    def _set_step(self, step: float) -> None:
+        """Run the next stretch with ``step`` [s]: the solver settings and every PreStep
+        feed that predicts the wheelsets' positions one step ahead."""
+        self.solver = dataclasses.replace(self.solver, step_s=step)
+        for holder in (self.__dict__.get("track_ahead"), self.contact_kind,
+                       self.__dict__.get("compiled_contacts"),
+                       self.__dict__.get("symbolic_contacts")):
+            if holder is not None and hasattr(holder, "step"):
+                holder.step = step
+        if self._step_feed:
+            self._step_feed.set_step(step)
+
     def solve(self, duration: float) -> None:
         """Integrate for ``duration`` seconds; sets ``state.status`` (``ok``, ``derailed``,
-        ``diverged``) instead of raising when the solver fails."""
-        ss = self.simulation_settings(duration)
+        ``diverged``) instead of raising when the solver fails.
+
+        With ``solver.coarse_step_s`` the run is integrated stretch by stretch
+        (:meth:`step_schedule_for`, kept in :attr:`step_schedule`): each stretch is one
+        Exudyn solve that starts from the state the one before ended with, its sensors
+        appended at the same sampling instants."""
+        schedule = self.step_schedule = self.step_schedule_for(duration)
+        self.newton_statistics = {"time_steps": 0, "iterations": 0, "jacobians": 0}
+        fine = self.solver.step_s
+        for number, (start, end, step) in enumerate(schedule):
+            if len(schedule) > 1:
+                self._set_step(step)
+            ss = self.simulation_settings(end - start)
+            last = number == len(schedule) - 1
+            if number:
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore", DeprecationWarning)
+                    ss.timeIntegration.startTime = start
+                    ss.timeIntegration.endTime = end
+                    ss.solutionSettings.sensorsAppendToFile = True
+                    ss.solutionSettings.writeInitialValues = False
+            solved = self._solve_stretch(ss, keep_state=not last)
+            self._count_newton()
+            if not solved or self.state.status != "ok":
+                break
+        if len(schedule) > 1:
+            self._set_step(fine)
+        if self.solver.progress:
+            print(file=sys.stderr)
+
+    def _count_newton(self) -> None:
+        """Add the last Exudyn solve's steps, Newton iterations and Jacobians to
+        :attr:`newton_statistics`."""
+        solver = self.mbs.sys.get("dynamicSolver")
+        if solver is None:
+            return
+        it = solver.it
+        stats = self.newton_statistics
+        stats["time_steps"] += max(0, it.currentStepIndex - 1)
+        stats["iterations"] += it.newtonStepsCount
+        stats["jacobians"] += it.newtonJacobiCount
+
+    def _solve_stretch(self, ss: exu.SimulationSettings, *, keep_state: bool) -> bool:
+        """One Exudyn solve; False (and ``state`` set) when it fails. ``keep_state``: the
+        final state becomes the system's initial state (the next stretch starts there)."""
         try:
             with exudyn_console_off():
-                ok = self.mbs.SolveDynamic(ss,
-                                           solverType=exu.DynamicSolverType.GeneralizedAlpha)
+                ok = self.mbs.SolveDynamic(ss, solverType=exu.DynamicSolverType.GeneralizedAlpha,
+                                           updateInitialValues=keep_state)
         except Exception as err:  # Exudyn raises RuntimeError/ValueError on Newton failure
             ok = False
             if self.state.status == "ok":
@@ -931,8 +1019,7 @@ class VehicleModel:
             self.state.status = "diverged"
             self.state.stop_time = self.mbs.systemData.GetTime()
             self.state.cause = "solver did not converge"
-        if self.solver.progress:
-            print(file=sys.stderr)
+        return ok
 
     def sensor_data(self, name: str, kind: str) -> np.ndarray:
         """Recorded samples of a node quantity: array (n, 1 + components), first column t
@@ -940,6 +1027,8 @@ class VehicleModel:
         data = np.asarray(self.mbs.GetSensorStoredData(self.sensors[(name, kind)]))
         if data.ndim != 2 or not len(data):  # the solver failed before its first sample
             data = np.zeros((0, 10 if kind == "rotation" else 4))
+        elif len(self.step_schedule) > 1:  # stretches: each solve also samples its first step
+            data = on_sampling_grid(data, self.solver.output_step_s)
         frame = self.body_frames.get(self.bodies.get(name, -1))
         if kind == "rotation" and frame is not None:
             rot = data[:, 1:].reshape(-1, 3, 3) @ frame.T

@@ -114,6 +114,10 @@ class SolverSettings:
         False. Without numba the Python functions run either way.
     progress : bool
         Print the simulated time to stderr while running.
+    coarse_step_s : float or None
+        A larger step [s] for the parts of a run away from the alignment's kinks (the
+        ``step_s`` then serves the windows around them; :func:`step_schedule`); None (default):
+        ``step_s`` throughout. The sampling period ``output_step_s`` must be a multiple of it.
     """
 
     step_s: float = 2.0e-3
@@ -134,6 +138,7 @@ class SolverSettings:
     element_functions: str = "symbolic"
     machine_code: bool = True
     progress: bool = False
+    coarse_step_s: float | None = None
 
     def __post_init__(self) -> None:
         for name, choices in (("integrator", INTEGRATORS),
@@ -163,6 +168,14 @@ class SolverSettings:
         if self.output_step_s < self.step_s:
             raise ValueError(f"solver output_step_s ({self.output_step_s} s) must not be smaller "
                              f"than step_s ({self.step_s} s)")
+        if self.coarse_step_s is not None:
+            if not self.coarse_step_s >= self.step_s:
+                raise ValueError(f"solver coarse_step_s: expected None or a step not below "
+                                 f"step_s ({self.step_s} s), got {self.coarse_step_s!r}")
+            if not _is_multiple(self.output_step_s, self.coarse_step_s):
+                raise ValueError(f"solver coarse_step_s ({self.coarse_step_s} s) must divide "
+                                 f"output_step_s ({self.output_step_s} s) a whole number of "
+                                 f"times")
 
     def as_dict(self) -> dict:
         """Plain dict of the settings (for summaries)."""
@@ -198,6 +211,105 @@ PROFILE_STEP_S = 1.25e-3
 PROFILE_NEWTON_TOLERANCE = 1.0e-3
 #: Largest step of a run over rail-joint dips (``periodic_dip`` irregularities) [s].
 JOINT_DIP_STEP_S = 1.0e-3
+#: Step of a profile-contact run away from the alignment's kinks [s] (:func:`step_schedule`;
+#: :func:`case_step_policy` takes it when the profile contact is the case's only dynamic
+#: property and the sampling period is a multiple of it).
+PROFILE_COARSE_STEP_S = 2.5e-3
+#: Track [m] before the leading wheelset reaches a kink of the alignment and after the
+#: trailing one has left it over which :func:`step_schedule` keeps the fine step.
+SCHEDULE_BEFORE_M = 5.0
+SCHEDULE_AFTER_M = 60.0
+#: Shortest stretch [s] run with the coarse step (a shorter one joins the fine windows: each
+#: change of step restarts Exudyn's integrator).
+SCHEDULE_MIN_COARSE_S = 0.5
+
+
+def alignment_kinks(segments: list[dict]) -> list[float]:
+    """Stations [m] at which the alignment's curvature or cant changes its law: the boundaries
+    of the segments (``track.Alignment.segments_table()``) except between two straights; the
+    first segment's start and the last one's end when they are not straight (the track
+    continues as a level straight beyond both ends)."""
+    kinks = []
+    for before, after in zip(segments, segments[1:]):
+        if not (before["type"] == "straight" and after["type"] == "straight"):
+            kinks.append(float(after["start"]))
+    if segments and segments[0]["type"] != "straight":
+        kinks.insert(0, float(segments[0]["start"]))
+    if segments and segments[-1]["type"] != "straight":
+        kinks.append(float(segments[-1]["end"]))
+    return kinks
+
+
+def step_schedule(kinks_m, *, start_station_m: float, speed_mps: float, duration_s: float,
+                  front_m: float, rear_m: float, step_s: float, coarse_step_s: float,
+                  period_s: float, before_m: float = SCHEDULE_BEFORE_M,
+                  after_m: float = SCHEDULE_AFTER_M,
+                  min_coarse_s: float = SCHEDULE_MIN_COARSE_S) -> tuple:
+    """Stretches of a run and their steps: ``step_s`` while a wheelset is near a kink of the
+    alignment (the transients at curve entry and exit), ``coarse_step_s`` elsewhere.
+
+    The car body's station is taken as ``start_station_m + speed_mps * t`` (the speed driver
+    holds the speed within 0.5 %). A kink at station ``k`` asks for the fine step from
+    ``before_m`` before the leading wheelset (``front_m`` ahead of the body centre) reaches it
+    until the trailing one (``rear_m``, negative behind) is ``after_m`` past it. The window
+    ends are rounded outwards to multiples of the sampling period ``period_s`` (so that every
+    stretch samples on the same grid), windows that overlap are joined, and coarse stretches
+    shorter than ``min_coarse_s`` join their neighbours.
+
+    Parameters
+    ----------
+    kinks_m : sequence of float
+        Stations of the kinks [m] (:func:`alignment_kinks`).
+    start_station_m : float
+        Station of the car body at t = 0 [m].
+    speed_mps : float
+        Running speed [m/s], positive.
+    duration_s : float
+        Simulated time [s].
+    front_m, rear_m : float
+        Positions of the leading and trailing wheelsets relative to the body centre [m].
+    step_s, coarse_step_s : float
+        The fine and the coarse step [s].
+    period_s : float
+        Sampling period [s], a multiple of both steps.
+
+    Returns
+    -------
+    tuple of (float, float, float)
+        ``(start, end, step)`` [s] of each stretch in order, covering ``[0, duration_s]``;
+        one stretch with the fine step when nothing is coarse.
+    """
+    def on_grid(t: float, rounding) -> float:  # a sampling instant within the run
+        return min(max(rounding(t / period_s) * period_s, 0.0), duration_s)
+
+    windows = []
+    for k in kinks_m:
+        a = on_grid((k - front_m - before_m - start_station_m) / speed_mps, math.floor)
+        b = on_grid((k - rear_m + after_m - start_station_m) / speed_mps, math.ceil)
+        if b > a:
+            windows.append([a, b])
+    windows.sort()
+    fine = []
+    for a, b in windows:  # join overlapping windows and those closer than min_coarse_s
+        if fine and a - fine[-1][1] < min_coarse_s:
+            fine[-1][1] = max(fine[-1][1], b)
+        else:
+            fine.append([a, b])
+    if fine and fine[0][0] < min_coarse_s:
+        fine[0][0] = 0.0
+    if fine and duration_s - fine[-1][1] < min_coarse_s:
+        fine[-1][1] = duration_s
+    stretches, t = [], 0.0
+    for a, b in fine:
+        if a > t:
+            stretches.append((t, a, coarse_step_s))
+        stretches.append((a, b, step_s))
+        t = b
+    if t < duration_s:
+        stretches.append((t, duration_s, coarse_step_s))
+    if all(step == step_s for *_, step in stretches) or not stretches:
+        return ((0.0, duration_s, step_s),)
+    return tuple(stretches)
 
 
 def dividing_step(period: float, largest_step: float) -> float:
@@ -233,7 +345,9 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
     default's is); a case with the profile contact with
     :data:`PROFILE_STEP_S` or the largest step below it that divides the sampling period
     (1 ms for a 2 ms period) and Newton :data:`PROFILE_NEWTON_TOLERANCE` when the profile
-    contact is its only dynamic property (the sampling aside; else 1e-4), a track with
+    contact is its only dynamic property (the sampling aside; else 1e-4), and then
+    :data:`PROFILE_COARSE_STEP_S` away from the alignment's kinks when the sampling period is
+    a multiple of it (``coarse_step_s``, :func:`step_schedule`), a track with
     rail-joint dips likewise with
     :data:`JOINT_DIP_STEP_S` (the smaller of the two when both apply); any other with the
     :class:`SolverSettings` defaults (2 ms, 1e-4), which resolve the dynamic cases (hunting,
@@ -267,7 +381,13 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
     and post-processing); 2.5 ms moved the peak Y/Q by 1.17 % (2 m: 0.94 %), 3 ms by
     0.82 % (0.70 %), less than 2 ms did: the error does not fall steadily with the step
     there, so neither is taken; 4 ms moved the steady flange force by 0.12 % and the 2 m Y/Q
-    by 2.0 %. The dynamic cases' 2 ms, against the same reference
+    by 2.0 %. With 2.5 ms away from the kinks (1.25 ms from 5 m before the leading wheelset
+    reaches one until the trailing one is 60 m past it) the steady means stayed within
+    0.03 %, the peak flange force within 0.41 %, the peak Y/Q within 0.70 % and their 2 m
+    means within 0.40 % at 120 km/h (at 100 km/h all within 0.22 %, at 80 km/h within
+    0.45 %), for 21-26 % less CPU time per run; the stretches' restarts, not the coarse
+    step, move the peak Y/Q at 120 km/h (by 0.8 % against 1.25 ms throughout, the same with
+    1.25 ms in every stretch). The dynamic cases' 2 ms, against the same reference
     (``benchmarks/step_accuracy.py``): the nonlinear critical speed of
     ``uz_highspeed_2axle`` on ``straight`` 328.47 against 328.27 km/h (bisection to
     0.25 km/h), the imbalance line at 200 km/h at the same frequency (18.6146 Hz) with its
@@ -301,7 +421,9 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
     dict
         ``step_s`` [s], ``newton_relative_tolerance`` [-], ``policy`` (``quasi_static`` or
         ``dynamic``) and ``reason`` (the first property that asks for the dynamic settings,
-        or None).
+        or None); for a case whose only dynamic property is the profile contact, sampled at a
+        multiple of :data:`PROFILE_COARSE_STEP_S`, also ``coarse_step_s``
+        (:data:`PROFILE_COARSE_STEP_S`: :func:`step_schedule` away from the alignment's kinks).
     """
     ws = vehicle.get("wheelset", {})
     imbalance = ws.get("imbalance") or {}
@@ -330,13 +452,16 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
     if present:
         largest = min([defaults.step_s] + [step for step, found in (
             (PROFILE_STEP_S, profiled), (JOINT_DIP_STEP_S, dips)) if found])
-        return {"step_s": (defaults.step_s if largest == defaults.step_s
-                           else dividing_step(period, largest)),
-                "newton_relative_tolerance": (
-                    PROFILE_NEWTON_TOLERANCE
-                    if profiled and set(present) <= {"profile contact", _SAMPLING_REASON}
-                    else defaults.newton_relative_tolerance),
-                "policy": "dynamic", "reason": present[0]}
+        step = defaults.step_s if largest == defaults.step_s else dividing_step(period, largest)
+        profile_only = profiled and set(present) <= {"profile contact", _SAMPLING_REASON}
+        chosen = {"step_s": step,
+                  "newton_relative_tolerance": (PROFILE_NEWTON_TOLERANCE if profile_only
+                                                else defaults.newton_relative_tolerance),
+                  "policy": "dynamic", "reason": present[0]}
+        if (profile_only and step == PROFILE_STEP_S
+                and _is_multiple(period, PROFILE_COARSE_STEP_S)):
+            chosen["coarse_step_s"] = PROFILE_COARSE_STEP_S
+        return chosen
     long_step = (speed_kmh <= QUASI_STATIC_LONG_STEP_MAX_KMH
                  and _is_multiple(period, QUASI_STATIC_LONG_STEP_S))
     return {"step_s": QUASI_STATIC_LONG_STEP_S if long_step else QUASI_STATIC_STEP_S,

@@ -24,6 +24,9 @@ from vehicle_models.track_ahead import alignment_kernels, projection_error
 
 #: The functions of :mod:`vehicle_models.pre_step_kernels` compiled together.
 KERNELS = ("_point", "_track_rows", "_derailment", "conical_step", "profile_step")
+#: Index of the time step in :attr:`StepFeed.args` (the kernels take the tables, the
+#: coordinates and their rates before these).
+STEP_ARGUMENT = 5
 #: The functions of :mod:`track.irregularity_tables` compiled together.
 IRREGULARITY_KERNELS = ("kink_value", "dip_value", "sampled_value", "rail_values",
                         "slope_values", "curvature_values", "feed_values")
@@ -113,6 +116,11 @@ class StepFeed:
             self.kernel = kernels.conical_step
         self.tables = model.alignment.tables(arrays=True)
         self.args = args
+
+    def set_step(self, step: float) -> None:
+        """Predict the positions ``step`` [s] ahead from now on (a stretch of another step,
+        :meth:`vehicle_models.assembly.VehicleModel.solve`)."""
+        self.args = (*self.args[:STEP_ARGUMENT], float(step), *self.args[STEP_ARGUMENT + 1:])
 
     def run(self, coordinates: np.ndarray, rates: np.ndarray) -> tuple[int, int, float]:
         """Feed this step from the ODE2 ``coordinates`` and their ``rates`` (arrays at the

@@ -14,8 +14,8 @@ import pytest
 
 import studies
 from studies.simulation import resolve_case
-from vehicle_models.solver_settings import (JOINT_DIP_STEP_S, PROFILE_NEWTON_TOLERANCE,
-                                            PROFILE_STEP_S, QUASI_STATIC_LONG_STEP_MAX_KMH,
+from vehicle_models.solver_settings import (JOINT_DIP_STEP_S, PROFILE_COARSE_STEP_S,
+                                            PROFILE_NEWTON_TOLERANCE, PROFILE_STEP_S, QUASI_STATIC_LONG_STEP_MAX_KMH,
                                             QUASI_STATIC_LONG_STEP_S,
                                             QUASI_STATIC_NEWTON_TOLERANCE, QUASI_STATIC_STEP_S,
                                             SolverSettings, case_step_policy)
@@ -94,7 +94,8 @@ def test_each_dynamic_property_keeps_the_default_step(case, change, reason):
 def test_profile_contact_takes_its_smaller_step_dividing_the_sampling(case, output_step_s,
                                                                      step_s, irregular):
     """The profile contact (alone or with another dynamic property) runs at 1.25 ms, or at
-    the largest step below it that divides the sampling period (uneven samples otherwise):
+    the largest step below it that divides the sampling period (uneven samples otherwise),
+    alone at 1.25 ms with 2.5 ms away from the alignment's kinks (step_schedule):
     benchmarks/step_accuracy.py measured the 2 ms default moving the profile case's peak Y/Q
     by 1.4 % against the 1 ms / 1e-6 reference (the issue allows 1 %), 1.25 ms by 0.7 %.
     Alone, with Newton 1e-3 (all peaks within 0.57 % at 80-120 km/h); with irregularities
@@ -107,10 +108,15 @@ def test_profile_contact_takes_its_smaller_step_dividing_the_sampling(case, outp
     policy = case_step_policy(veh, trk, speed_kmh=100.0, initial_lateral_m=0.0,
                               output_step_s=output_step_s)
     assert policy["step_s"] == pytest.approx(step_s, rel=1e-12)
+    period = SolverSettings().output_step_s if output_step_s is None else output_step_s
+    # alone at 1.25 ms, sampled at a multiple of 2.5 ms: the coarse step away from the kinks
+    coarse = (not irregular and step_s == PROFILE_STEP_S
+              and round(period / PROFILE_COARSE_STEP_S, 9).is_integer())
     assert {k: v for k, v in policy.items() if k != "step_s"} == {
         "newton_relative_tolerance": 1.0e-4 if irregular else PROFILE_NEWTON_TOLERANCE,
-        "policy": "dynamic", "reason": "profile contact"}
-    period = SolverSettings().output_step_s if output_step_s is None else output_step_s
+        "policy": "dynamic", "reason": "profile contact",
+        **({"coarse_step_s": PROFILE_COARSE_STEP_S} if coarse else {})}
+    assert coarse == (output_step_s in (None, 0.01, 0.005, 0.0025) and not irregular)
     ratio = period / policy["step_s"]
     assert ratio == pytest.approx(round(ratio), abs=1e-9)
 
