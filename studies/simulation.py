@@ -229,7 +229,7 @@ def simulate(vehicle: str | os.PathLike | Mapping, track: str | os.PathLike | Ma
         "initial_state_wall_time_s": 0.0 if settled is None else settled.wall_time_s,
         "contact_kind": model.contact_kind.name,
         "step_policy": ({**step_policy, "schedule": [list(x) for x in model.step_schedule]}
-                        if len(model.step_schedule) > 1 else step_policy),
+                        if solver.coarse_step_s is not None else step_policy),
         "contact_machine_code": contact_code(model),
         "contact_coupling": model.contact_coupling,
         "pre_step_code": model.pre_step_code,

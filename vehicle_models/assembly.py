@@ -970,7 +970,7 @@ class VehicleModel:
         self.newton_statistics = {"time_steps": 0, "iterations": 0, "jacobians": 0}
         fine = self.solver.step_s
         for number, (start, end, step) in enumerate(schedule):
-            if len(schedule) > 1:
+            if step != self.solver.step_s:
                 self._set_step(step)
             ss = self.simulation_settings(end - start)
             last = number == len(schedule) - 1
@@ -985,7 +985,7 @@ class VehicleModel:
             self._count_newton()
             if not solved or self.state.status != "ok":
                 break
-        if len(schedule) > 1:
+        if self.solver.step_s != fine:
             self._set_step(fine)
         if self.solver.progress:
             print(file=sys.stderr)

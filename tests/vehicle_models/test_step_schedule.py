@@ -140,3 +140,23 @@ def test_a_run_in_stretches_stays_close_to_one_fine_stretch(monkeypatch, stretch
         scale = np.abs(fine[column]).max()
         assert scale > 0.0
         assert np.abs(stretched[column] - fine[column]).max() <= tolerance * scale, column
+
+
+def test_a_track_without_kinks_runs_at_the_coarse_step(monkeypatch):
+    """Straight track: nothing asks for the fine step, the whole run takes the coarse one (200
+    steps of 2.5 ms in 0.5 s) and summary.json says so."""
+    counted = []
+    solve = assembly.VehicleModel.solve
+
+    def counting_solve(model, duration):
+        solve(model, duration)
+        counted.append(dict(model.newton_statistics))
+
+    monkeypatch.setattr(assembly.VehicleModel, "solve", counting_solve)
+    result = studies.simulate("manchester_vehicle1", "straight_1435_uic60", speed_kmh=120.0,
+                              duration_s=0.5, step_s=1.25e-3, coarse_step_s=2.5e-3,
+                              output_step_s=0.005)
+    assert counted[-1]["time_steps"] == 200
+    assert result.summary["step_policy"]["schedule"] == [[0.0, 0.5, 2.5e-3]]
+    assert result.summary["parameters"]["solver"]["step_s"] == 1.25e-3
+    np.testing.assert_allclose(np.diff(result["t"]), 0.005, rtol=1e-6)
