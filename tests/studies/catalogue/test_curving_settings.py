@@ -92,17 +92,19 @@ def test_bad_study_solver_settings_are_parameter_errors(solver, message):
         study_solver_options({"solver": solver}, "curving")
 
 
-@pytest.mark.parametrize("name", ["steering_wear", "rail_deflection"])
-def test_curving_run_studies_use_their_solver_settings(name):
+@pytest.mark.parametrize("name, coarse", [("steering_wear", 0.01), ("rail_deflection", None)])
+def test_curving_run_studies_use_their_solver_settings(name, coarse):
     """The other quasi-static curving studies carry the quasi-static 5 ms / 1e-3 into every
     case (not the policy's 10 ms up to 60 km/h, which was measured on the standard vehicle
-    only, not on the steering modes of steering_wear)."""
+    only, not on the steering modes of steering_wear); steering_wear takes 10 ms away from the
+    alignment's kinks (its YAML says what that was measured to change)."""
     from studies.speed_sweeps import ConfigurationRuns
 
     config = load_study_config(name)
     options = study_solver_options(config, name)
     assert options == {"step_s": QUASI_STATIC_STEP_S,
-                       "newton_relative_tolerance": QUASI_STATIC_NEWTON_TOLERANCE}
+                       "newton_relative_tolerance": QUASI_STATIC_NEWTON_TOLERANCE,
+                       **({"coarse_step_s": coarse} if coarse else {})}
     runs = ConfigurationRuns(None, "standard", vehicle=config["vehicle"],
                              track=config.get("track") or config["tracks"][0], overrides=(),
                              end_at_curve_share=config["end_at_curve_share"], options=options)
