@@ -77,10 +77,13 @@ def _step_policy(veh: dict, trk: dict, speed_kmh: float, initial_lateral_m: floa
     if any(k in solver_options for k in ("step_s", "newton_relative_tolerance",
                                          "coarse_step_s")):
         defaults = SolverSettings()
-        return {"step_s": solver_options.get("step_s", defaults.step_s),
-                "newton_relative_tolerance": solver_options.get(
-                    "newton_relative_tolerance", defaults.newton_relative_tolerance),
-                "policy": "given", "reason": None}
+        given = {"step_s": solver_options.get("step_s", defaults.step_s),
+                 "newton_relative_tolerance": solver_options.get(
+                     "newton_relative_tolerance", defaults.newton_relative_tolerance),
+                 "policy": "given", "reason": None}
+        if solver_options.get("coarse_step_s") is not None:  # recorded as the policy's is
+            given["coarse_step_s"] = solver_options["coarse_step_s"]
+        return given
     centred = initial_state == "centred" and starts_off_straight(
         trk, veh, initial_station=initial_station_m)
     return case_step_policy(veh, trk, speed_kmh=speed_kmh, initial_lateral_m=initial_lateral_m,

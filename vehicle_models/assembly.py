@@ -937,7 +937,7 @@ class VehicleModel:
         :func:`vehicle_models.solver_settings.step_schedule` from the alignment's kinks,
         the body's start station and speed and the outermost wheelsets."""
         sol = self.solver
-        if sol.coarse_step_s is None or sol.coarse_step_s == sol.step_s:
+        if sol.coarse_step_s is None:
             return ((0.0, float(duration), sol.step_s),)
         x = self.layout.wheelset_x
         return step_schedule(alignment_kinks(self.alignment.segments_table()),

@@ -115,13 +115,14 @@ class SteeringUpdate:
                 self.links.append((link, frames[ib], None, others))
         #: the frame of each wheelset
         self.frame_of = {ws: frames[ib] for ws, ib in bogie.items()}
+        #: the time [s] of the last update (None before the first: its lag step is zero)
+        self.last_time: float | None = None
 
     def __call__(self, t: float) -> None:
         """Set every link's set point for the step starting at time ``t`` [s]."""
         model = self.model
-        state = model.state.__dict__
-        dt = t - state.get("_steer_time", t)
-        state["_steer_time"] = t
+        dt = 0.0 if self.last_time is None else t - self.last_time
+        self.last_time = t
         mbs = model.mbs
         get = mbs.GetNodeOutput
         axes = {name: _axes(get(node, _ROTATION).tolist(), frame)

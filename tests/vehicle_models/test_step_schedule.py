@@ -68,9 +68,6 @@ def test_schedule_is_fine_wherever_a_wheelset_is_near_a_kink(kinks, speed, start
     near = np.zeros_like(t, dtype=bool)
     for k in kinks:
         near |= (body + front >= k - SCHEDULE_BEFORE_M) & (body + rear <= k + SCHEDULE_AFTER_M)
-    step = np.empty_like(t)
-    for a, b, h in schedule:
-        step[(t >= a) & (t <= b)] = h  # a shared boundary takes the later stretch's step
     inside = np.array([any(a < x < b and h == fine for a, b, h in schedule) or
                        any(abs(x - e) < 1e-12 for a, b, _ in schedule for e in (a, b))
                        for x in t])
@@ -158,5 +155,6 @@ def test_a_track_without_kinks_runs_at_the_coarse_step(monkeypatch):
                               output_step_s=0.005)
     assert counted[-1]["time_steps"] == 200
     assert result.summary["step_policy"]["schedule"] == [[0.0, 0.5, 2.5e-3]]
+    assert result.summary["step_policy"]["coarse_step_s"] == 2.5e-3
     assert result.summary["parameters"]["solver"]["step_s"] == 1.25e-3
     np.testing.assert_allclose(np.diff(result["t"]), 0.005, rtol=1e-6)
