@@ -60,7 +60,14 @@ from contact.hertz import hertz_contact_ellipse
 from contact.profiles import Profile, incline_profile
 
 __all__ = [
+    "BACK_SPACING_LIMITS_M",
+    "MIN_FLANGE_CLEARANCE_M",
     "ContactPair",
+    "PairError",
+    "back_spacing_limits",
+    "flange_clearance",
+    "flange_thickness",
+    "off_rail_side",
     "ContactPoint",
     "ContactTable",
     "WheelsetPosition",
@@ -85,6 +92,31 @@ _CANDIDATE_WINDOW = 2.0e-3
 _SAME_POINT = 0.5e-3
 _SIDES = (1, -1)   # left, right
 _SIDE_NAMES = {1: "left", -1: "right"}
+
+#: Service limits of the flange back spacing [m] by nominal track gauge [m]: standard gauge
+#: 1357-1363 mm (EN 15313, UIC 510-2: 1360 +3/-3 mm); 1520 mm gauge 1437-1443 mm (1440 +-3 mm,
+#: the Rules of Technical Operation of the 1520 mm railways, PTE, for speeds up to 120 km/h).
+#: Other gauges: :func:`back_spacing_limits` shifts the standard gauge's limits by the gauge
+#: difference (an estimate, said so in its reason).
+BACK_SPACING_LIMITS_M = {1.435: (1.357, 1.363), 1.520: (1.437, 1.443)}
+#: A nominal gauge's limits apply to tracks within this of it [m] (gauge widening in curves).
+_GAUGE_FAMILY_M = 0.035
+#: Least flange clearance per side of a centred wheelset in service [m]: about 2 mm, the
+#: largest flange outer distance SR of EN 15313 (1426 mm for 1435 mm gauge) on the narrowest
+#: track gauge in service (1430 mm, EN 13848-5); less leaves no play before the flanges.
+MIN_FLANGE_CLEARANCE_M = 2.0e-3
+
+
+class PairError(ValueError):
+    """A wheel and rail profile that cannot be placed on the track (one-line message).
+
+    ``parameters`` names the arguments of :func:`contact_pair` concerned (``"wheel"`` and
+    ``"rail"`` for the profiles), so that a caller can name its own keys.
+    """
+
+    def __init__(self, message: str, *, parameters: tuple[str, ...] = ()) -> None:
+        super().__init__(message)
+        self.parameters = tuple(parameters)
 
 
 @dataclass(frozen=True)
@@ -151,12 +183,13 @@ def contact_pair(wheel: Profile, rail: Profile, *, track_gauge: float, gauge_hei
         non-positive dimensions.
     """
     if wheel.kind != "wheel" or rail.kind != "rail":
-        raise ValueError("contact_pair needs a wheel and a rail profile")
+        raise PairError("contact_pair needs a wheel and a rail profile",
+                        parameters=("wheel", "rail"))
     for name, value in (("track_gauge", track_gauge), ("flange_back_spacing",
                         flange_back_spacing), ("nominal_radius", nominal_radius),
                         ("gauge_height", gauge_height)):
         if not value > 0.0:
-            raise ValueError(f"{name} must be positive, got {value!r} [m]")
+            raise PairError(f"{name} must be positive, got {value!r} [m]", parameters=(name,))
     yw, zw = wheel.arrays()
     wheel_spline = CubicSpline(yw, zw)
     yr, zr = rail.arrays()
@@ -184,8 +217,10 @@ def contact_pair(wheel: Profile, rail: Profile, *, track_gauge: float, gauge_hei
         y0, z0, y1, z1 = yr[first - 1], zr[first - 1], yr[first], zr[first]
         u_gauge = float(y0 + (gauge_height - z0) * (y1 - y0) / (z1 - z0))
     else:
-        raise ValueError(f"rail profile {rail.name!r} does not reach {gauge_height * 1e3:g} mm "
-                         "below its top on the gauge side")
+        raise PairError(f"rail profile {rail.name!r} does not reach {gauge_height * 1e3:g} mm "
+                        f"below its top on the gauge side (it reaches "
+                        f"{float(zr[0]) * 1e3:.4g} mm): expected a gauge height up to that "
+                        "depth or a deeper rail profile", parameters=("gauge_height", "rail"))
     u_gauge = min(u_gauge, float(yr[above].min()))
     rail_offset = 0.5 * track_gauge - u_gauge
     wheel_offset = 0.5 * flange_back_spacing - wheel.flange_back_y
@@ -196,6 +231,53 @@ def contact_pair(wheel: Profile, rail: Profile, *, track_gauge: float, gauge_hei
                        float(nominal_radius), float(wheel_offset), float(rail_offset),
                        wheel_spline, rail_spline, (float(yr[lo]), float(yr[hi])), samples,
                        (yr, zr))
+
+
+def flange_thickness(wheel: Profile, height: float) -> float:
+    """Lateral distance [m] from a wheel's flange back to its flange's front face at
+    ``height`` [m] above the tape circle (radius increase ``z = height``, e.g. the gauge
+    height: 14 mm); NaN for a wheel whose flange is lower."""
+    y, z = wheel.arrays()
+    crest = int(np.argmax(z))
+    below = np.nonzero(z[crest:] < height)[0]
+    if z[crest] < height or below.size == 0:
+        return math.nan
+    j = crest + int(below[0])
+    y0, z0, y1, z1 = y[j - 1], z[j - 1], y[j], z[j]
+    return float(y0 + (height - z0) * (y1 - y0) / (z1 - z0) - wheel.flange_back_y)
+
+
+def flange_clearance(pair: ContactPair) -> float:
+    """Lateral play [m] of each flange of the centred wheelset before it meets its rail's gauge
+    face, at the gauge height: ``(gauge - flange_back_spacing) / 2 - flange thickness`` (S1002
+    on UIC60, 1435 and 1360 mm: about 6.6 mm); negative when the flanges are wider than the
+    gauge, NaN for a wheel without a flange that high."""
+    thickness = flange_thickness(pair.wheel, pair.gauge_height)
+    return 0.5 * (pair.track_gauge - pair.flange_back_spacing) - thickness
+
+
+def back_spacing_limits(track_gauge: float) -> tuple[float, float, str]:
+    """Service limits ``(low, high)`` [m] of the flange back spacing on a track gauge [m] and
+    where they come from (:data:`BACK_SPACING_LIMITS_M`; other gauges: the standard gauge's
+    limits shifted by the gauge difference)."""
+    for nominal, (low, high) in BACK_SPACING_LIMITS_M.items():
+        if abs(track_gauge - nominal) <= _GAUGE_FAMILY_M:
+            return low, high, f"service limits for the {nominal * 1e3:.0f} mm gauge"
+    low, high = BACK_SPACING_LIMITS_M[1.435]
+    shift = track_gauge - 1.435
+    return (low + shift, high + shift,
+            "the 1435 mm gauge's service limits shifted by the gauge difference")
+
+
+def off_rail_side(pair: ContactPair, shift: float = 0.0) -> int | None:
+    """The side (+1 left, -1 right) of a wheel that has no point above its rail's head with
+    the wheelset at ``shift`` [m] and no roll, or ``None`` when both wheels are on their
+    rails."""
+    for side in _SIDES:
+        gap, _ = _gaps(pair, side, shift, 0.0, pair.wheel_samples)
+        if not np.isfinite(gap).any():
+            return side
+    return None
 
 
 @dataclass(frozen=True)

@@ -38,6 +38,7 @@ __all__ = [
     "Profile",
     "ProfileError",
     "check_profile_points",
+    "check_profile_shape",
     "incline_profile",
     "profile_from_points",
     "s1002_analytic_z",
@@ -49,6 +50,19 @@ __all__ = [
 S1002_FLANGE_BACK_Y = -0.070
 
 _MIN_POINTS = 4
+
+#: Lateral extent of the points a real profile can have [m] (``check_profile_shape``): a wheel
+#: tread with its flange is 90-150 mm wide (EN 13715: 135 mm rims, S1002 points over 130 mm);
+#: a rail file holds the head, 45-80 mm wide, perhaps with the web below it.
+PROFILE_WIDTH_M = {"wheel": (0.05, 0.30), "rail": (0.02, 0.30)}
+#: Largest vertical extent of the points [m]: a flange is at most about 40 mm high over the
+#: tread (S1002: 28 mm), a rail at most about 200 mm high.
+PROFILE_HEIGHT_M = {"wheel": 0.10, "rail": 0.25}
+#: A point that sticks out from its neighbours by more than this [m] and by more than their
+#: lateral distance is a spike (no arc can bulge more than half its chord; measurement noise
+#: is micrometres).
+SPIKE_FLOOR_M = 0.5e-3
+_SPIKE_WINDOW = 3
 
 
 class ProfileError(ValueError):
@@ -146,6 +160,111 @@ def check_profile_points(y: ArrayLike, z: ArrayLike, *, label: str = "profile",
         i = int(np.argmax(turn))
         raise ProfileError(f"{label}: self-intersecting: the vertical stretch at y = "
                            f"{y[i + 1] * 1e3:.4g} mm turns back on itself at point {i + 2}")
+
+
+def _length(x: float) -> str:
+    """A length for a message: metres from 1 m up, millimetres below."""
+    return f"{x:.4g} m" if abs(x) >= 1.0 else f"{x * 1e3:.4g} mm"
+
+
+def _spike(y: np.ndarray, z: np.ndarray) -> int | None:
+    """Index of the point that sticks out most from neighbours up to ``_SPIKE_WINDOW`` points
+    either side, by more than ``SPIKE_FLOOR_M`` and by more than their lateral distance;
+    ``None`` if no point does."""
+    n = len(y)
+    worst, found = 0.0, None
+    for k1 in range(1, _SPIKE_WINDOW + 1):
+        for k2 in range(1, _SPIKE_WINDOW + 1):
+            if n <= k1 + k2:
+                continue
+            i = np.arange(k1, n - k2)
+            za, zb, zi = z[i - k1], z[i + k2], z[i]
+            excursion = np.maximum(zi - np.maximum(za, zb), np.minimum(za, zb) - zi)
+            bad = (excursion > SPIKE_FLOOR_M) & (excursion > y[i + k2] - y[i - k1])
+            if bad.any():
+                j = int(np.argmax(np.where(bad, excursion, -np.inf)))
+                if excursion[j] > worst:
+                    worst, found = float(excursion[j]), int(i[j])
+    return found
+
+
+def check_profile_shape(y: ArrayLike, z: ArrayLike, *, kind: str, label: str = "profile",
+                        units: str | None = None,
+                        flange_back_y: float | None = None) -> None:
+    """Check that checked points (:func:`check_profile_points`) can be a real wheel or rail.
+
+    Refused, each with a one-line message: a width outside :data:`PROFILE_WIDTH_M` (with a
+    hint when the points are 1000 times off for ``units``), a height above
+    :data:`PROFILE_HEIGHT_M`, a spike (a point sticking out from its neighbours by more than
+    :data:`SPIKE_FLOOR_M` and more than their lateral distance), and for a wheel: its tape
+    circle (``y = 0``) outside the points, its flange (the highest point) on the field side
+    (a mirrored profile) or a flange back on the field side of the flange's crest.
+
+    Parameters
+    ----------
+    y, z : array_like
+        Profile points [m] in the module's axes.
+    kind : str
+        ``"wheel"`` or ``"rail"``.
+    label : str
+        Name used in the message.
+    units : str, optional
+        Unit the points were read in (``"mm"`` or ``"m"``), for the hint.
+    flange_back_y : float, optional
+        Wheels: lateral coordinate of the flange back [m].
+
+    Raises
+    ------
+    ProfileError
+    """
+    y = np.asarray(y, dtype=float)
+    z = np.asarray(z, dtype=float)
+    low, high = PROFILE_WIDTH_M[kind]
+    width = float(y[-1] - y[0])
+    if not low <= width <= high:
+        hint = ""
+        if units is not None and low <= width * 1e-3 <= high:
+            hint = (f"; read in {units}, the points look 1000 times too large (are they in "
+                    f"{'mm' if units == 'm' else 'um'}? check units.len.f or "
+                    "profile_format.units)")
+        elif units is not None and low <= width * 1e3 <= high:
+            hint = (f"; read in {units}, the points look 1000 times too small (are they in "
+                    f"{'m' if units == 'mm' else 'km'}? check units.len.f or "
+                    "profile_format.units)")
+        raise ProfileError(f"{label}: {kind} profile width {_length(width)} (y from "
+                           f"{_length(float(y[0]))} to {_length(float(y[-1]))}): expected "
+                           f"{low:g}-{high:g} m{hint}")
+    height = float(np.max(z) - np.min(z))
+    if height > PROFILE_HEIGHT_M[kind]:
+        raise ProfileError(f"{label}: {kind} profile height {_length(height)} (z from "
+                           f"{_length(float(np.min(z)))} to {_length(float(np.max(z)))}): "
+                           f"expected at most {PROFILE_HEIGHT_M[kind]:g} m")
+    i = _spike(y, z)
+    if i is not None:
+        lo, hi = max(i - 1, 0), min(i + 1, len(y) - 1)
+        raise ProfileError(
+            f"{label}: a spike at y = {y[i] * 1e3:.4g} mm: z = {z[i] * 1e3:.4g} mm against "
+            f"{z[lo] * 1e3:.4g} and {z[hi] * 1e3:.4g} mm at its neighbours: "
+            f"expected a smooth {kind} profile (no point more than "
+            f"{SPIKE_FLOOR_M * 1e3:g} mm off its neighbours over a shorter lateral distance)")
+    if kind != "wheel":
+        return
+    if not y[0] < 0.0 < y[-1]:
+        raise ProfileError(f"{label}: the tape circle (y = 0, radius r0) is outside the points "
+                           f"(y from {y[0] * 1e3:.4g} to {y[-1] * 1e3:.4g} mm): expected the "
+                           "origin on the tread (check profile_format.origin_y)")
+    crest = int(np.argmax(z))
+    if y[crest] > 0.0:
+        raise ProfileError(
+            f"{label}: the flange (highest point, z = {z[crest] * 1e3:.4g} mm) is at y = "
+            f"{y[crest] * 1e3:.4g} mm on the field side: expected it on the gauge side "
+            "(y < 0); is the profile mirrored or for the other wheel? (SIMPACK mirror.y, "
+            "profile_format.mirror / side)")
+    if flange_back_y is not None and crest > 0 and not flange_back_y < y[crest]:
+        raise ProfileError(
+            f"{label}: flange_back_y {flange_back_y * 1e3:.4g} mm is not on the gauge side of "
+            f"the flange crest (y = {y[crest] * 1e3:.4g} mm): expected the flange back "
+            "further towards y < 0 (profile_format.flange_back_y)")
 
 
 def incline_profile(y: ArrayLike, z: ArrayLike,

@@ -44,6 +44,18 @@ def _finite(unit: str):
     return number
 
 
+def _positive_int(text: str) -> int:
+    """Argument type: a whole number >= 1 (``0``, negatives and text are usage errors)."""
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer (worker processes, "
+                                         f">= 1), got {text!r}")
+    return value
+
+
 EXAMPLES = """\
 examples:
   python -m studies list
@@ -109,7 +121,8 @@ def _parser() -> argparse.ArgumentParser:
                          formatter_class=argparse.RawDescriptionHelpFormatter)
     run.add_argument("name", help="study name (see 'list') or a study design YAML file")
     run.add_argument("--out", default=None, help="output folder (default results/NAME)")
-    run.add_argument("--jobs", type=int, default=None, help="worker processes (default: all)")
+    run.add_argument("--jobs", type=_positive_int, default=None,
+                     help="worker processes, >= 1 (default: all)")
     run.add_argument("--backend", choices=("process", "dask"), default=None,
                      help="where the cases run: local worker processes (default) or Dask")
     run.add_argument("--scheduler", default=None, metavar="ADDRESS",
@@ -147,6 +160,8 @@ def _simulate(args) -> int:
     if args.plot:
         result.plot(out / "timeseries.png")
     s = result.summary
+    for text in s.get("warnings") or ():  # geometry outside service limits, even with --quiet
+        print(f"warning: {text}", file=sys.stderr)
     cause = ""
     if s["status"] != "ok":
         when = f" at {s['stop_time_s']:.3f} s" if s.get("stop_time_s") is not None else ""

@@ -13,8 +13,9 @@ This module is physics-free: it knows types, units and ranges, not what the numb
 
 Resolved values
 ---------------
-- ``number``: Python ``float`` (numbers written as strings such as ``"1.0e7"`` are accepted,
-  because PyYAML reads ``1.0e7`` without an exponent sign as a string; booleans are not numbers;
+- ``number``: Python ``float`` (in a file ``1.0e7`` and ``1e7``, which YAML 1.1 reads as strings
+  without an exponent sign or a dot, are read as numbers, and a quoted ``'1.0'`` is a string and
+  refused; override values, e.g. ``--set`` text, may be numbers as text; booleans are not numbers;
   ``inf`` and ``nan`` are rejected); ``integer``: Python ``int``.
 - ``vector3``: list of 3 floats; ``table``: list of ``[x, y]`` float pairs; ``strings``: list.
 - An absent :class:`~studies.schema.OptionalSection` (or one set to ``null``) is ``None``.
@@ -31,6 +32,7 @@ import copy
 import difflib
 import math
 import os
+import re
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -268,10 +270,27 @@ def _variant_hint(word: str, variants: Mapping[str, Mapping[str, Any]], kind: st
 class _Validator:
     """Validate raw data of one file against a schema; raise the first problem found."""
 
-    def __init__(self, label: str, schema: Mapping[str, Any], *, layouts: bool) -> None:
+    def __init__(self, label: str, schema: Mapping[str, Any], *, layouts: bool,
+                 text_keys: Sequence[str] | None = None) -> None:
         self.label = label
         self.schema = schema
         self.layouts = layouts
+        # dotted keys under which a number may be given as text (overrides); None: everywhere
+        self.text_keys = None if text_keys is None else tuple(text_keys)
+
+    def text_allowed(self, key: str) -> bool:
+        """Whether a number may be written as text at ``key`` (a value from an override)."""
+        if self.text_keys is None:
+            return True
+        return any(key == k or key.startswith(k + ".") for k in self.text_keys)
+
+    def refuse_text(self, value: Any, key: str, node: Field) -> None:
+        """Number text from a file where a number belongs: ``got the string '1.0'`` (other
+        text is refused as any wrong value)."""
+        if (isinstance(value, str) and self._as_float(value) is not None
+                and not self.text_allowed(key)):
+            raise self.error(key, f"{key}: expected {_expect(node)}, got the string "
+                                  f"{_show(value)} (a quoted value in YAML is text)")
 
     def error(self, key: str, text: str) -> ParameterError:
         return ParameterError(f"{self.label}: {text}", file=self.label, key=key or None)
@@ -300,8 +319,9 @@ class _Validator:
         return v if math.isfinite(v) else None
 
     def number(self, value: Any, f: Field, key: str, *, show_as: Field | None = None) -> float:
-        v = self._as_float(value)
         shown = show_as or f
+        self.refuse_text(value, key, shown)
+        v = self._as_float(value)
         if v is None:
             raise self.bad(key, shown, value)
         low = f.low if f.low is not None else (0.0 if f.positive else None)
@@ -312,6 +332,7 @@ class _Validator:
         return v
 
     def integer(self, value: Any, f: Field, key: str) -> int:
+        self.refuse_text(value, key, f)
         v = self._as_float(value)
         if v is None or v != int(v):
             raise self.bad(key, f, value)
@@ -367,6 +388,7 @@ class _Validator:
             if not isinstance(pair, (list, tuple)) or len(pair) != 2:
                 raise self.error(pkey, f"{pkey}: expected an [x, y] pair of numbers "
                                        f"[{f.unit}], got {_show(pair)}")
+            self.refuse_text(pair[0], _join(pkey, 0), Field("number", f.unit))
             x = self._as_float(pair[0])
             if x is None:
                 raise self.error(pkey, f"{pkey}: expected an [x, y] pair of numbers "
@@ -671,6 +693,19 @@ _UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG,
                                  _construct_unique_mapping)
 
 
+class _FileLoader(_UniqueKeyLoader):
+    """The loader of parameter files: YAML 1.1 reads 1e7 and 1.0e7 (an exponent without a
+    sign, or no dot) as strings; YAML 1.2 and every user read them as numbers, and so does
+    this loader, so that a string where a number belongs is a quoted value (refused). The
+    ``--set`` values keep PyYAML's reading (their text is accepted as a number)."""
+
+
+_FileLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
+    list("-+0123456789."))
+
+
 #: Largest parameter file read [bytes] (the shipped sets are below 20 kB).
 MAX_FILE_BYTES = 1_000_000
 #: Largest number of values a document may expand to, aliases counted at every use (the
@@ -699,12 +734,12 @@ def _expanded_size(node: yaml.Node, memo: dict[int, int]) -> int:
     return total
 
 
-def _parse_yaml(text: str, label: str) -> Any:
+def _parse_yaml(text: str, label: str, loader_class: type = _UniqueKeyLoader) -> Any:
     """Parse one YAML document with bounded size; any problem is a one-line ParameterError."""
     where_file = f"{label}: " if label else ""
     loader = None
     try:
-        loader = _UniqueKeyLoader(text)
+        loader = loader_class(text)
         node = loader.get_single_node()
         if node is None:
             return None
@@ -735,7 +770,10 @@ def _parse_yaml(text: str, label: str) -> Any:
             loader.dispose()
 
 
-def _read_yaml(path: Path, label: str) -> Any:
+def read_yaml_file(path: Path, label: str, *, what: str = "a parameter set") -> Any:
+    """The YAML data of a file (``what`` it should hold, for the messages); a file that
+    cannot be read, is larger than :data:`MAX_FILE_BYTES`, is not UTF-8 text or not YAML is
+    a one-line :class:`ParameterError` naming it (``label``)."""
     try:
         with open(path, "rb") as handle:
             raw = handle.read(MAX_FILE_BYTES + 1)
@@ -743,14 +781,14 @@ def _read_yaml(path: Path, label: str) -> Any:
         raise ParameterError(f"{label}: cannot read the file ({exc.strerror or exc})",
                              file=label) from None
     if len(raw) > MAX_FILE_BYTES:
-        raise ParameterError(f"{label}: the file is larger than {MAX_FILE_BYTES} bytes; a "
-                             "parameter set has a few kB", file=label)
+        raise ParameterError(f"{label}: the file is larger than {MAX_FILE_BYTES} bytes; "
+                             f"{what} has a few kB", file=label)
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:
-        raise ParameterError(f"{label}: cannot read the file (not UTF-8 text: {exc.reason} at "
-                             f"byte {exc.start})", file=label) from None
-    return _parse_yaml(text, label)
+        raise ParameterError(f"{label}: not a UTF-8 text file ({exc.reason} at byte "
+                             f"{exc.start}); {what} is YAML text", file=label) from None
+    return _parse_yaml(text, label, _FileLoader)
 
 
 def _canonical_kind(kind: str) -> str:
@@ -812,12 +850,13 @@ def _load(kind: str, name_or_path: str | os.PathLike[str],
           overrides: Mapping[str, Any] | None) -> dict[str, Any]:
     prefix, schema = _KINDS[kind]
     path, label = _locate(kind, name_or_path)
-    data = _read_yaml(path, label)
+    data = read_yaml_file(path, label)
     if overrides:
         if not isinstance(data, dict):
-            _Validator(label, schema, layouts=schema is VEHICLE_SCHEMA).top(data)
+            _Validator(label, schema, layouts=schema is VEHICLE_SCHEMA, text_keys=()).top(data)
         data = _apply_overrides(data, overrides, label=label, prefix=prefix, schema=schema)
-    validator = _Validator(label, schema, layouts=schema is VEHICLE_SCHEMA)
+    text_keys = [k.strip() for k in (overrides or {}) if isinstance(k, str)]
+    validator = _Validator(label, schema, layouts=schema is VEHICLE_SCHEMA, text_keys=text_keys)
     resolved = validator.top(data)
     for key, rule in (VEHICLE_RULES if schema is VEHICLE_SCHEMA else TRACK_RULES):
         problem = rule(resolved)

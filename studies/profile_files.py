@@ -14,7 +14,11 @@ profile is a file with two columns ``y z``:
   downwards, as in the Manchester benchmark files);
 * anything else (``.csv``, ``.txt``, ``.dat``): two numbers per line separated by commas,
   semicolons or blanks; lines that do not start with a number (headers, ``#`` comments) are
-  skipped.
+  skipped, but ``nan``/``inf`` and text between the points are refused with the line.
+
+A profile read is then checked against what a real wheel or rail can be
+(:func:`contact.profiles.check_profile_shape`: width, height, spikes, a wheel's flange on the
+gauge side), before any contact table is built.
 
 The conventions of a file (``units``, ``mirror``, ``side``, ``z_axis``, ``origin_y``,
 ``origin_z``, ``flange_back_y``, ``inclination``) come from the YAML section
@@ -29,8 +33,8 @@ from pathlib import Path
 
 import numpy as np
 
-from contact.profiles import (Profile, ProfileError, profile_from_points,
-                              s1002_analytic_profile)
+from contact.profiles import (Profile, ProfileError, check_profile_shape,
+                              profile_from_points, s1002_analytic_profile)
 from studies.parameters import ParameterError
 
 __all__ = ["PROFILE_DIR", "NAMED_PROFILES", "FORMAT_DEFAULTS", "load_profile", "read_points",
@@ -55,6 +59,15 @@ _NUMBER = re.compile(r"^[\s]*[-+]?(\d|\.\d)")
 _KEY_VALUE = re.compile(r"^\s*([A-Za-z_.]+)\s*=\s*([-+0-9.eE]+)")
 
 
+def _is_float(token: str) -> bool:
+    """Whether a token reads as a number, ``nan`` and ``inf`` included."""
+    try:
+        float(token)
+    except ValueError:
+        return False
+    return True
+
+
 def read_points(path: str | Path) -> tuple[np.ndarray, np.ndarray, dict]:
     """Read the two columns ``y z`` of a profile file.
 
@@ -70,13 +83,15 @@ def read_points(path: str | Path) -> tuple[np.ndarray, np.ndarray, dict]:
     Raises
     ------
     ProfileError
-        No or malformed points (the message names the line).
+        No or malformed points, a non-finite coordinate (``nan``, ``inf``) or text between
+        the points (the message names the line).
     """
     path = Path(path)
     text = path.read_text(encoding="utf-8", errors="replace").splitlines()
     simpack = path.suffix.lower() in (".prw", ".prr")
     header: dict = {}
     rows: list[tuple[float, float]] = []
+    text_line: tuple[int, str] | None = None   # a text line after the first point
     inside = not simpack
     for number, raw in enumerate(text, start=1):
         line = raw.split("!", 1)[0] if simpack else raw.split("#", 1)[0]
@@ -101,14 +116,28 @@ def read_points(path: str | Path) -> tuple[np.ndarray, np.ndarray, dict]:
                         raise ProfileError(f"{path.name}: line {number}: units.len.f = "
                                            f"{value:g} (only 1000 (mm) or 1 (m) are read)")
                 continue
-        if not inside or not _NUMBER.match(line):
+        if not inside:
             continue
         parts = [p for p in re.split(r"[,;\s]+", line.strip()) if p]
+        if not parts:
+            continue
+        if not (_NUMBER.match(line) or _is_float(parts[0])):
+            # a header or comment line (a column title); text between points is refused
+            if rows and text_line is None:
+                text_line = (number, raw)
+            continue
+        if text_line is not None:
+            bad_number, bad_raw = text_line
+            raise ProfileError(f"{path.name}: line {bad_number}: expected two numbers y z "
+                               f"between the points, got {bad_raw.strip()[:40]!r}")
         try:
             y, z = float(parts[0]), float(parts[1])
         except (IndexError, ValueError):
             raise ProfileError(f"{path.name}: line {number}: expected two numbers y z, got "
                                f"{raw.strip()[:40]!r}") from None
+        if not (math.isfinite(y) and math.isfinite(z)):
+            raise ProfileError(f"{path.name}: line {number}: expected two finite numbers y z, "
+                               f"got {raw.strip()[:40]!r}")
         rows.append((y, z))
     if not rows:
         raise ProfileError(f"{path.name}: no profile points found (expected lines 'y z')")
@@ -151,7 +180,8 @@ def load_profile(spec: str, *, kind: str, conventions: dict | None = None,
                 return s1002_analytic_profile(name=spec)
             y, z, header = read_points(PROFILE_DIR / filename)
             options = {**FORMAT_DEFAULTS, **conv, **header}
-            return profile_from_points(y, z, kind=kind, name=spec, **options)
+            return _checked(profile_from_points(y, z, kind=kind, name=spec, **options),
+                            options["units"])
         path = Path(spec).expanduser()
         if not path.is_absolute() and base_dir is not None and (Path(base_dir) / path).is_file():
             path = Path(base_dir) / path
@@ -170,12 +200,21 @@ def load_profile(spec: str, *, kind: str, conventions: dict | None = None,
             options.pop("flange_back_y", None)
         else:
             options.pop("inclination", None)
-        return profile_from_points(y, z, kind=kind, name=path.name, **options)
+        return _checked(profile_from_points(y, z, kind=kind, name=path.name, **options),
+                        options["units"])
     except ProfileError as err:
         raise ParameterError(f"{where}: {err}", file=label or None, key=key) from None
     except OSError as err:
         raise ParameterError(f"{where}: cannot read {spec!r}: {err.strerror or err}",
                              file=label or None, key=key) from None
+
+
+def _checked(profile: Profile, units: str) -> Profile:
+    """The profile, once :func:`contact.profiles.check_profile_shape` passes."""
+    y, z = profile.arrays()
+    check_profile_shape(y, z, kind=profile.kind, label=profile.name, units=units,
+                        flange_back_y=profile.flange_back_y if profile.kind == "wheel" else None)
+    return profile
 
 
 def profile_conventions(section: dict | None) -> dict:

@@ -6,8 +6,6 @@ from __future__ import annotations
 import importlib
 from pathlib import Path
 
-import yaml
-
 from studies.catalogue import DESIGN_DIR, STUDIES
 from studies.parameters import ParameterError, _suggest
 
@@ -17,6 +15,8 @@ STUDY_DIR = DESIGN_DIR
 #: Study name -> design file given by the user (``python -m studies run FILE.yaml``), read by
 #: :func:`load_study_config` instead of the shipped design while that study runs.
 _DESIGN_FILES: dict[str, Path] = {}
+#: Study name -> that file as given (the label of its error messages).
+_DESIGN_LABELS: dict[str, str] = {}
 
 def available_studies() -> dict[str, str]:
     """Study names and their descriptions."""
@@ -25,19 +25,26 @@ def available_studies() -> dict[str, str]:
 
 def load_study_config(name: str) -> dict:
     """The YAML design of a study (``studies/catalogue/<name>.yaml``, or the file given to
-    :func:`run_study` for it)."""
-    path = _DESIGN_FILES.get(name, STUDY_DIR / f"{name}.yaml")
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise ParameterError(f"study {name!r} has no design file {path}") from None
-    except yaml.YAMLError as err:
-        mark = getattr(err, "problem_mark", None)
-        where = f" at line {mark.line + 1}" if mark is not None else ""
-        raise ParameterError(f"{path.name}: YAML syntax error{where}") from None
+    :func:`run_study` for it), validated by :func:`studies.design_schema.validate_design`.
+
+    Raises
+    ------
+    ParameterError
+        One line naming the design file (its name for a shipped design, the path given
+        otherwise) and the key: unreadable or not UTF-8 text, YAML syntax, an unknown or
+        missing key, a value of the wrong type or outside its range.
+    """
+    from studies.design_schema import read_design, validate_design
+
+    given = _DESIGN_FILES.get(name)
+    path = given if given is not None else STUDY_DIR / f"{name}.yaml"
+    label = _DESIGN_LABELS.get(name, str(given)) if given is not None else path.name
+    if given is None and not path.is_file():
+        raise ParameterError(f"study {name!r} has no design file {path}", file=label)
+    data = read_design(path, label)
     if not isinstance(data, dict) or "source" not in data:
-        raise ParameterError(f"{path.name}: expected a mapping with a 'source' key")
-    return data
+        raise ParameterError(f"{label}: expected a mapping with a 'source' key", file=label)
+    return validate_design(name, data, file=label)
 
 
 def study_solver_options(config: dict, name: str) -> dict:
@@ -94,19 +101,18 @@ def run_study(name: str, out_dir: str | Path | None = None, *, jobs: int | None 
     dict
         The study's summary (also written to ``summary.json``).
     """
+    from studies.design_schema import read_design
+
     design = None
     if str(name).endswith((".yaml", ".yml")):
         design = Path(name)
-        if not design.is_file():
-            raise ParameterError(f"{design}: no such study design file")
-        try:
-            data = yaml.safe_load(design.read_text(encoding="utf-8"))
-        except yaml.YAMLError:
-            raise ParameterError(f"{design}: YAML syntax error") from None
+        data = read_design(design, str(design))
         study = data.get("study", design.stem) if isinstance(data, dict) else design.stem
-        if study not in STUDIES:
+        if not isinstance(study, str) or study not in STUDIES:
+            hint = _suggest(study, sorted(STUDIES)) if isinstance(study, str) else ""
             raise ParameterError(f"{design}: study: expected one of {', '.join(sorted(STUDIES))}"
-                                 f" (the file's 'study:' key or its name), got {study!r}")
+                                 f" (the file's 'study:' key or its name), got {study!r}{hint}",
+                                 file=str(design), key="study")
         name = study
     if name not in STUDIES:
         known = ", ".join(sorted(STUDIES))
@@ -116,7 +122,9 @@ def run_study(name: str, out_dir: str | Path | None = None, *, jobs: int | None 
         design.stem if design is not None else name)
     if design is not None:
         _DESIGN_FILES[name] = design.resolve()
+        _DESIGN_LABELS[name] = str(design)
     try:
+        load_study_config(name)  # the whole design is checked before anything runs
         if backend is None and scheduler is None:
             return run_module(module, out, jobs=jobs, progress=progress)
         from studies.sweep import sweep_backend
@@ -125,3 +133,4 @@ def run_study(name: str, out_dir: str | Path | None = None, *, jobs: int | None 
             return run_module(module, out, jobs=jobs, progress=progress)
     finally:
         _DESIGN_FILES.pop(name, None)
+        _DESIGN_LABELS.pop(name, None)

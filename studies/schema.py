@@ -138,8 +138,10 @@ def _profile_format(kind: str) -> OptionalSection:
                          required=False, default=0.0),
     }
     if kind == "wheel":
-        fields["flange_back_y"] = _num("m", -0.2, 0.0, "lateral coordinate of the flange back "
-                                       "from the origin after the conventions (S1002: -0.070)",
+        fields["flange_back_y"] = _num("m", -0.1, -0.03, "lateral coordinate of the flange "
+                                       "back from the origin after the conventions (S1002: "
+                                       "-0.070; the tape circle is 50-75 mm from the flange "
+                                       "back, behind a flange of 20-35 mm)",
                                        required=False, default=-0.070)
     else:
         fields["inclination"] = _num("-", -0.1, 0.1, "inclination already in the file's "
@@ -154,8 +156,10 @@ _WHEEL_PROFILE_KEYS = {
                      doc="'conical' (the conical model of rolling_radius and conicity) or a "
                          "wheel profile: a shipped name (S1002, S1002_analytic) or a file; "
                          "the vehicle model itself is conical for now (issue 12)"),
-    "flange_back_spacing": _num("m", 1.0, 2.0, "distance between the flange backs (inner "
-                                "faces) of the wheels, for profile contact geometry",
+    "flange_back_spacing": _num("m", 0.9, 1.65, "distance between the flange backs (inner "
+                                "faces) of the wheels, for profile contact geometry (1357-1363 "
+                                "on 1435 mm gauge; the range spans the gauges of track_gauge; "
+                                "flanges wider than the gauge are refused with the track)",
                                 required=False),
     "profile_format": _profile_format("wheel"),
 }
@@ -168,10 +172,12 @@ _RAIL_PROFILE_KEYS = {
     "profile_format": _profile_format("rail"),
 }
 _GAUGE_KEYS = {
-    "track_gauge": _num("m", 1.0, 2.0, "track gauge between the rails' gauge points, for "
-                        "profile contact geometry", required=False),
-    "gauge_height": _num("m", 0.0, 0.05, "depth below the rail top at which the gauge is "
-                         "measured (EN 13848-1: 14 mm)", required=False, default=0.014),
+    "track_gauge": _num("m", 1.0, 1.7, "track gauge between the rails' gauge points, for "
+                        "profile contact geometry (metre gauge 1.0 to the broad gauges of "
+                        "1.668 and 1.676 m)", required=False),
+    "gauge_height": _num("m", 0.005, 0.025, "depth below the rail top at which the gauge is "
+                         "measured (EN 13848-1: 14 mm; AAR 5/8 in = 15.9 mm)", required=False,
+                         default=0.014),
 }
 # -------------------------------------------------------------------------------------------
 

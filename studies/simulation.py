@@ -9,7 +9,8 @@ import time
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from studies.contact_geometry import MODEL_TOLERANCE_M, MODEL_ZONE_ANGLE_RAD, table_for
+from studies.contact_geometry import (MODEL_TOLERANCE_M, MODEL_ZONE_ANGLE_RAD, geometry_warnings,
+                                      table_for)
 from studies.criteria import derailment_check
 from studies.evaluation import evaluate_run
 from studies.metrics import summary_indicators, wear_indicators, wheelset_acceleration_indicators
@@ -156,13 +157,18 @@ def simulate(vehicle: str | os.PathLike | Mapping, track: str | os.PathLike | Ma
         1e-4 over rail-joint dips, 2 ms and 1e-4 otherwise); ``summary["step_policy"]``
         records the choice (``step_s``, ``newton_relative_tolerance``, ``policy``:
         ``quasi_static``, ``dynamic`` or ``given``, the ``reason`` of a dynamic one and, with a
-        coarse step, ``coarse_step_s`` and the ``schedule``: ``[start, end, step]`` [s] of
-        each stretch, :func:`vehicle_models.solver_settings.step_schedule`).
+        coarse step, ``coarse_step_s``; with a coarse step or an end off the sampling grid
+        the ``schedule``: ``[start, end, step]`` [s] of each stretch,
+        :func:`vehicle_models.solver_settings.step_schedule` and ``run_to_end``).
 
     Returns
     -------
     SimulationResult
-        Time series and summary; ``result.status`` is ``ok``, ``derailed`` or ``diverged``.
+        Time series and summary; ``result.status`` is ``ok``, ``derailed``, ``diverged`` or
+        ``error`` (a record that does not reach ``duration_s``: never expected, a defect).
+        ``summary["duration_s"]`` is the requested time, ``recorded_until_s`` the last
+        recorded instant and ``samples`` their number: every multiple of ``output_step_s``
+        up to ``duration_s`` and, off that grid, ``duration_s`` itself.
 
     Raises
     ------
@@ -191,6 +197,7 @@ def simulate(vehicle: str | os.PathLike | Mapping, track: str | os.PathLike | Ma
     # wheel and rail profiles: the contact kind "profile"; a profiled wheel on a track without
     # a rail profile runs with the vehicle's conical keys (summary "contact_kind")
     contact_table = None
+    service_warnings = geometry_warnings(veh, trk)  # the CLI prints them
     flange_angle = veh["wheelset"]["flange_angle"]
     if (veh["wheelset"].get("profile", "conical") != "conical"
             and trk["rail"].get("profile", "none") not in (None, "none")):
@@ -224,6 +231,9 @@ def simulate(vehicle: str | os.PathLike | Mapping, track: str | os.PathLike | Ma
         "speed_mps": speed_kmh * KMH,
         "speed_kmh": float(speed_kmh),
         "simulated_time_s": float(table["t"][-1]) if len(table["t"]) else 0.0,
+        "duration_s": float(duration_s),
+        "recorded_until_s": float(table["t"][-1]) if len(table["t"]) else 0.0,
+        "samples": int(len(table["t"])),
         "wall_time_s": wall,
         "vehicle_mass_kg": model.layout.total_mass,
         "static_wheel_load_N": model.layout.static_wheel_load,
@@ -232,12 +242,14 @@ def simulate(vehicle: str | os.PathLike | Mapping, track: str | os.PathLike | Ma
         "initial_state_wall_time_s": 0.0 if settled is None else settled.wall_time_s,
         "contact_kind": model.contact_kind.name,
         "step_policy": ({**step_policy, "schedule": [list(x) for x in model.step_schedule]}
-                        if solver.coarse_step_s is not None else step_policy),
+                        if solver.coarse_step_s is not None or len(model.step_schedule) > 1
+                        else step_policy),
         "contact_machine_code": contact_code(model),
         "contact_coupling": model.contact_coupling,
         "pre_step_code": model.pre_step_code,
         "parameters": {"vehicle": veh, "track": trk, "solver": solver.as_dict()},
     }
+    summary["warnings"] = service_warnings  # geometry outside service limits
     summary.update(summary_indicators(table, static_wheel_load=model.layout.static_wheel_load))
     summary.update(wheelset_acceleration_indicators(table, settle_s=acceleration_settle_s))
     contact = trk["contact"]

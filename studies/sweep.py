@@ -119,7 +119,7 @@ def compact_series(table: Mapping[str, np.ndarray], step_s: float,
     """Down-sample a time-series table to about ``step_s`` and narrow its floats.
 
     Every k-th sample is kept, k = round(step_s / recorded step) (at least 1; no filtering:
-    use the full series for maxima). ``t`` and ``s`` stay float64, other columns become
+    use the full series for maxima), and the last one. ``t`` and ``s`` stay float64, other columns become
     float32 (relative precision 6e-8, ample for forces, displacements and angles).
 
     Raises
@@ -142,7 +142,10 @@ def compact_series(table: Mapping[str, np.ndarray], step_s: float,
         if recorded > 0.0:
             stride = max(1, int(round(step_s / recorded)))
     keep = ["t", *[c for c in names if c != "t"]] if "t" in table else names
-    return {c: np.ascontiguousarray(np.asarray(table[c])[::stride],
+    rows = np.arange(0, len(t), stride)
+    if len(t) and rows[-1] != len(t) - 1:  # the run's last instant, whatever the stride
+        rows = np.append(rows, len(t) - 1)
+    return {c: np.ascontiguousarray(np.asarray(table[c])[rows],
                                     dtype=np.float64 if c in DOUBLE_COLUMNS else np.float32)
             for c in keep}
 
@@ -357,13 +360,27 @@ def _finished(out: Path, case: Case, digest: str) -> bool:
         if record.get("inputs") != digest or record.get("case") != _sha256(raw):
             return False
         summary = json.loads(raw.decode("utf-8"))
-        if not isinstance(summary, dict) or summary.get("status") in (None, "error"):
+        if (not isinstance(summary, dict) or summary.get("status") in (None, "error")
+                or not record_complete(summary)):
             return False
         if case.series_step_s is not None:
             return record.get("series") == _sha256(series_path(out, case.case_id).read_bytes())
         return True
     except (OSError, ValueError):
         return False
+
+
+def record_complete(summary: Mapping) -> bool:
+    """Whether a case's summary of a :func:`studies.simulation.simulate` run that says ``ok``
+    recorded up to its requested duration (``recorded_until_s`` equal to ``duration_s`` to
+    1 us): a case file written before the summary had these keys, or by a run that lost its
+    end, is run again. Another runner's summary (without ``simulated_time_s``) and a run
+    that stopped (derailed, diverged) count as complete."""
+    if summary.get("status") != "ok" or "simulated_time_s" not in summary:
+        return True
+    until, duration = summary.get("recorded_until_s"), summary.get("duration_s")
+    return (isinstance(until, (int, float)) and isinstance(duration, (int, float))
+            and abs(until - duration) <= 1.0e-6)
 
 
 def _sweep_info(out: Path, cases: Sequence[Case], summaries: Sequence[dict]) -> dict:

@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import contextlib
 import copy
-import dataclasses
 import math
 import sys
 import warnings
@@ -45,7 +44,8 @@ from vehicle_models.contact_kinds import contact_kind
 from vehicle_models.joint_frames import AXLE_TO_JOINT_Z, joint_load, joint_state
 from vehicle_models.layout import GRAVITY, Layout, vehicle_layout
 from vehicle_models.pre_step_kernels import DERAILED, NOT_FINITE
-from vehicle_models.solver_settings import SolverSettings, alignment_kinks, step_schedule
+from vehicle_models.solver_settings import (GRID_TOLERANCE, SolverSettings, alignment_kinks,
+                                           on_grid, run_to_end, step_schedule)
 from vehicle_models.steering_linkage import SteeringUpdate
 from vehicle_models.step_feed import step_feed
 from vehicle_models.initial_state import InitialState
@@ -88,15 +88,21 @@ WINDOW_CONTRACTIVITY = 0.5
 GAUGE_TOLERANCE = 0.01
 
 
-def on_sampling_grid(data: np.ndarray, period: float) -> np.ndarray:
+def on_sampling_grid(data: np.ndarray, period: float, *, end: float | None = None
+                     ) -> np.ndarray:
     """The rows of sensor ``data`` (time in column 0 [s]) at multiples of ``period`` [s], each
-    instant once: a run in stretches (:meth:`VehicleModel.solve`) also records the first step
-    of every stretch."""
-    ticks = data[:, 0] / period
-    on_grid = np.abs(ticks - np.round(ticks)) < 1.0e-6
-    data = data[on_grid]
-    keep = np.ones(len(data), dtype=bool)
-    keep[1:] = np.diff(np.round(data[:, 0] / period)) > 0
+    instant once, and the row at the run's ``end`` [s] when that is off the grid: a run in
+    stretches (:meth:`VehicleModel.solve`) also records the first step of every stretch,
+    and its last stretch ends at ``end`` (:func:`~vehicle_models.solver_settings.run_to_end`).
+    """
+    t = data[:, 0]
+    ticks = t / period
+    keep = np.abs(ticks - np.round(ticks)) < GRID_TOLERANCE
+    rows = np.flatnonzero(keep)  # each grid instant once (a stretch's end and the next start)
+    keep[rows[1:]] = np.diff(np.round(ticks[rows])) > 0
+    if end is not None and len(t) and not keep[-1] and abs(t[-1] - end) <= (
+            GRID_TOLERANCE * period):
+        keep[-1] = True
     return data[keep]
 
 
@@ -254,6 +260,9 @@ class VehicleModel:
         self._step_feed = None
         #: the stretches ``(start, end, step)`` [s] of the last :meth:`solve`
         self.step_schedule: tuple = ()
+        #: the time step [s] being integrated: ``solver.step_s`` but in a stretch of another
+        #: step (:meth:`solve`)
+        self.step_s: float = solver.step_s
         #: time steps, Newton iterations and Jacobians of the last :meth:`solve`, summed over
         #: its stretches
         self.newton_statistics: dict[str, int] = {}
@@ -268,6 +277,12 @@ class VehicleModel:
         #: the wheel-rail contact (:mod:`vehicle_models.contact_kinds`): ``profile`` with a
         #: contact table, else ``conical``
         self.contact_kind = contact_kind(self, contact_table)
+        edge = getattr(self.contact_kind, "table_edge_m", None)
+        if edge is not None and abs(self.initial_lateral) >= edge:
+            raise IncompatibleParameters(
+                f"initial_lateral_m {self.initial_lateral:g} m: expected less than the "
+                f"contact table's {edge:g} m lateral shifts (the wheels would start beyond "
+                f"the tabulated profile contact)")
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", DeprecationWarning)
             self._build()
@@ -878,11 +893,20 @@ class VehicleModel:
                 origin, _, lateral, _ = self.alignment.frame(state.stations[index])
                 offsets.append((p[0] - origin[0]) * lateral[0] + (p[1] - origin[1]) * lateral[1]
                                + (p[2] - origin[2]) * lateral[2])
-        limit = self.contact.flange_clearance + self.solver.derailment_lateral_m
+        limit = self.lateral_limit()
         for index, y in enumerate(offsets):
             if abs(y) > limit:
                 return self._derailed(t, index, y)
         return True
+
+    def lateral_limit(self) -> float:
+        """Lateral offset of a wheelset from the centreline [m] beyond which the run stops as
+        derailed: the flange clearance plus ``solver.derailment_lateral_m``, or the edge of
+        the profile contact's table where that is nearer (beyond it the table would be
+        extrapolated: the flange has climbed past every tabulated shift)."""
+        limit = self.contact.flange_clearance + self.solver.derailment_lateral_m
+        edge = getattr(self.contact_kind, "table_edge_m", None)
+        return limit if edge is None else min(limit, edge)
 
     def _diverged(self, t: float, index: int) -> bool:
         """PreStep: wheelset ``index``'s centre is not finite at ``t`` [s]; stops the run."""
@@ -896,20 +920,25 @@ class VehicleModel:
         and the derailment margin at ``t`` [s]; stops the run."""
         state = self.state
         state.status, state.stop_time = "derailed", t
+        limit = self.contact.flange_clearance + self.solver.derailment_lateral_m
+        beyond = (f"flange clearance + {self.solver.derailment_lateral_m * 1e3:.0f} mm"
+                  if self.lateral_limit() == limit else
+                  f"the contact table's {self.lateral_limit() * 1e3:.1f} mm (the flange has "
+                  f"climbed past every tabulated shift)")
         state.cause = (f"{self.wheelset_names[index]} lateral displacement {y * 1e3:.1f} mm "
-                       f"exceeds flange clearance + {self.solver.derailment_lateral_m * 1e3:.0f}"
-                       f" mm")
+                       f"exceeds {beyond}")
         return False
 
     # ------------------------------------------------------------------ solving
     def simulation_settings(self, duration: float) -> exu.SimulationSettings:
-        """Exudyn settings for a run of ``duration`` seconds."""
+        """Exudyn settings for a run of ``duration`` seconds at the current step
+        :attr:`step_s`."""
         sol = self.solver
         ss = exu.SimulationSettings()
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", DeprecationWarning)
             ss.timeIntegration.endTime = duration
-            ss.timeIntegration.numberOfSteps = max(1, int(round(duration / sol.step_s)))
+            ss.timeIntegration.numberOfSteps = max(1, int(round(duration / self.step_s)))
             ss.timeIntegration.verboseMode = 0
             ss.timeIntegration.newton.relativeTolerance = sol.newton_relative_tolerance
             contractivity = sol.newton_jacobian_contractivity
@@ -935,21 +964,26 @@ class VehicleModel:
         """The stretches ``(start, end, step)`` [s] of a run of ``duration`` seconds: one at
         ``solver.step_s`` without a ``coarse_step_s``, else
         :func:`vehicle_models.solver_settings.step_schedule` from the alignment's kinks,
-        the body's start station and speed and the outermost wheelsets."""
+        the body's start station and speed and the outermost wheelsets; either way with a
+        short last stretch to an end off the sampling grid
+        (:func:`vehicle_models.solver_settings.run_to_end`)."""
         sol = self.solver
         if sol.coarse_step_s is None:
-            return ((0.0, float(duration), sol.step_s),)
-        x = self.layout.wheelset_x
-        return step_schedule(alignment_kinks(self.alignment.segments_table()),
-                             start_station_m=self.initial_station, speed_mps=self.speed,
-                             duration_s=float(duration), front_m=max(x), rear_m=min(x),
-                             step_s=sol.step_s, coarse_step_s=sol.coarse_step_s,
-                             period_s=sol.output_step_s)
+            stretches = ((0.0, float(duration), sol.step_s),)
+        else:
+            x = self.layout.wheelset_x
+            stretches = step_schedule(alignment_kinks(self.alignment.segments_table()),
+                                      start_station_m=self.initial_station,
+                                      speed_mps=self.speed, duration_s=float(duration),
+                                      front_m=max(x), rear_m=min(x), step_s=sol.step_s,
+                                      coarse_step_s=sol.coarse_step_s,
+                                      period_s=sol.output_step_s)
+        return run_to_end(stretches, duration_s=float(duration), period_s=sol.output_step_s)
 
     def _set_step(self, step: float) -> None:
-        """Run the next stretch with ``step`` [s]: the solver settings and every PreStep
-        feed that predicts the wheelsets' positions one step ahead."""
-        self.solver = dataclasses.replace(self.solver, step_s=step)
+        """Run the next stretch with ``step`` [s]: :attr:`step_s` and every PreStep feed that
+        predicts the wheelsets' positions one step ahead."""
+        self.step_s = step
         for holder in (self.__dict__.get("track_ahead"), self.contact_kind,
                        self.__dict__.get("compiled_contacts"),
                        self.__dict__.get("symbolic_contacts")):
@@ -970,7 +1004,7 @@ class VehicleModel:
         self.newton_statistics = {"time_steps": 0, "iterations": 0, "jacobians": 0}
         fine = self.solver.step_s
         for number, (start, end, step) in enumerate(schedule):
-            if step != self.solver.step_s:
+            if step != self.step_s:
                 self._set_step(step)
             ss = self.simulation_settings(end - start)
             last = number == len(schedule) - 1
@@ -985,10 +1019,35 @@ class VehicleModel:
             self._count_newton()
             if not solved or self.state.status != "ok":
                 break
-        if self.solver.step_s != fine:
+        if self.step_s != fine:
             self._set_step(fine)
         if self.solver.progress:
             print(file=sys.stderr)
+        self._check_record(float(duration))
+
+    def recorded_span(self) -> tuple[float, int]:
+        """The last recorded instant [s] of the last :meth:`solve` and its number of samples
+        [-] (0.0 and 0 before the first sample), the same for every sensor."""
+        spans = {(float(d[-1, 0]) if len(d) else 0.0, len(d))
+                 for d in (self.sensor_data(name, kind) for name, kind in self.sensors)}
+        if len(spans) != 1:
+            raise RuntimeError(f"sensors recorded different spans: {sorted(spans)}")
+        return spans.pop()
+
+    def _check_record(self, duration: float) -> None:
+        """After :meth:`solve`: a run that says ``ok`` has recorded every sampling instant of
+        ``[0, duration]`` and ``duration`` itself; otherwise its status becomes ``error``."""
+        if self.state.status != "ok":
+            return
+        period = self.solver.output_step_s
+        until, count = self.recorded_span()
+        expected = math.floor(duration / period + GRID_TOLERANCE) + 1 + (
+            0 if on_grid(duration, period) else 1)
+        if abs(until - duration) > GRID_TOLERANCE * period or count != expected:
+            self.state.status = "error"
+            self.state.stop_time = until
+            self.state.cause = (f"record incomplete: {count} samples to {until:.6g} s, expected "
+                                f"{expected} to {duration:.6g} s")
 
     def _count_newton(self) -> None:
         """Add the last Exudyn solve's steps, Newton iterations and Jacobians to
@@ -1028,7 +1087,8 @@ class VehicleModel:
         if data.ndim != 2 or not len(data):  # the solver failed before its first sample
             data = np.zeros((0, 10 if kind == "rotation" else 4))
         elif len(self.step_schedule) > 1:  # stretches: each solve also samples its first step
-            data = on_sampling_grid(data, self.solver.output_step_s)
+            data = on_sampling_grid(data, self.solver.output_step_s,
+                                    end=self.step_schedule[-1][1])
         frame = self.body_frames.get(self.bodies.get(name, -1))
         if kind == "rotation" and frame is not None:
             rot = data[:, 1:].reshape(-1, 3, 3) @ frame.T

@@ -194,7 +194,7 @@ class CompiledContacts:
 
     def __init__(self, model) -> None:
         self.model = model
-        self.step = model.solver.step_s
+        self.step = model.step_s
         self.feeds: list[np.ndarray] = []  # float64, updated in place (joint_connector)
         #: the generic object's track feeds, one row per wheelset (``self.feeds`` its rows;
         #: None with connectors)

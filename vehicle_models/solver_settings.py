@@ -168,6 +168,11 @@ class SolverSettings:
         if self.output_step_s < self.step_s:
             raise ValueError(f"solver output_step_s ({self.output_step_s} s) must not be smaller "
                              f"than step_s ({self.step_s} s)")
+        if not _is_multiple(self.output_step_s, self.step_s):
+            raise ValueError(
+                f"solver step_s ({self.step_s:g} s) must divide output_step_s "
+                f"({self.output_step_s:g} s) a whole number of times: "
+                f"{dividing_step(self.output_step_s, self.step_s):g} s would")
         if self.coarse_step_s is not None:
             if not self.coarse_step_s >= self.step_s:
                 raise ValueError(f"solver coarse_step_s: expected None or a step not below "
@@ -312,6 +317,56 @@ def step_schedule(kinks_m, *, start_station_m: float, speed_mps: float, duration
     return tuple(stretches)
 
 
+#: Tolerance [-] on a time's ratio to the sampling period below which it counts as on the
+#: sampling grid (:func:`on_grid`; 1e-8 s at a 10 ms period).
+GRID_TOLERANCE = 1.0e-6
+
+
+def on_grid(time_s: float, period_s: float) -> bool:
+    """Whether ``time_s`` [s] is a multiple of the sampling period ``period_s`` [s] (to
+    :data:`GRID_TOLERANCE` of a period)."""
+    ticks = time_s / period_s
+    return abs(ticks - round(ticks)) < GRID_TOLERANCE
+
+
+def run_to_end(stretches, *, duration_s: float, period_s: float) -> tuple:
+    """The stretches ``(start, end, step)`` [s] of a run, its last one made to end exactly at
+    ``duration_s`` [s] in whole steps.
+
+    Exudyn takes ``numberOfSteps`` equal steps over a solve and samples its sensors every
+    sampling period from the solve's start, and always at its end. A last stretch whose
+    length is no whole number of its steps would take steps of another size, which put its
+    samples off the sampling grid; such a stretch is cut at the last sampling instant before
+    the end, and a short tail runs from there to ``duration_s`` in equal steps not above the
+    stretch's (the tail's end, the run's, is recorded). Every stretch but that tail starts
+    and ends on the grid (:func:`step_schedule`'s boundaries are).
+
+    Parameters
+    ----------
+    stretches : sequence of (float, float, float)
+        ``(start, end, step)`` [s] covering ``[0, duration_s]`` in order.
+    duration_s : float
+        Simulated time [s], positive.
+    period_s : float
+        Sampling period [s], a multiple of every stretch's step.
+
+    Returns
+    -------
+    tuple of (float, float, float)
+        The stretches, covering ``[0, duration_s]`` without gap or overlap.
+    """
+    stretches = tuple(stretches)
+    start, _, step = stretches[-1]
+    if on_grid(duration_s - start, step):
+        return stretches
+    grid_end = math.floor(duration_s / period_s) * period_s
+    head = stretches[:-1] + (((start, grid_end, step),) if grid_end > start else ())
+    begin = max(start, grid_end)
+    length = duration_s - begin
+    tail_step = length / max(1, math.ceil(length / step - GRID_TOLERANCE))
+    return head + ((begin, float(duration_s), tail_step),)
+
+
 def dividing_step(period: float, largest_step: float) -> float:
     """The largest step [s] not above ``largest_step`` [s] that divides the sampling period
     ``period`` [s] a whole number of times (a period that is no multiple of the step samples
@@ -350,7 +405,8 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
     a multiple of it (``coarse_step_s``, :func:`step_schedule`), a track with
     rail-joint dips likewise with
     :data:`JOINT_DIP_STEP_S` (the smaller of the two when both apply); any other with the
-    :class:`SolverSettings` defaults (2 ms, 1e-4), which resolve the dynamic cases (hunting,
+    :class:`SolverSettings` defaults (2 ms, or the largest step below it that divides the
+    sampling period; 1e-4), which resolve the dynamic cases (hunting,
     the imbalance line at 200 km/h, the accelerations of the seed 001 track, the tilt
     controller's steps).
 
@@ -452,7 +508,7 @@ def case_step_policy(vehicle: dict, track: dict, *, speed_kmh: float,
     if present:
         largest = min([defaults.step_s] + [step for step, found in (
             (PROFILE_STEP_S, profiled), (JOINT_DIP_STEP_S, dips)) if found])
-        step = defaults.step_s if largest == defaults.step_s else dividing_step(period, largest)
+        step = dividing_step(period, largest)  # Exudyn samples evenly only at such a step
         profile_only = profiled and set(present) <= {"profile contact", _SAMPLING_REASON}
         chosen = {"step_s": step,
                   "newton_relative_tolerance": (PROFILE_NEWTON_TOLERANCE if profile_only

@@ -98,13 +98,13 @@ class StepFeed:
         self.points = np.zeros((n + m, 6))
         self.rows = np.zeros((n + m, ROW_SIZE))
         self.guesses = np.zeros(n + m)
-        limit = model.contact.flange_clearance + model.solver.derailment_lateral_m
+        limit = model.lateral_limit()
         args = (np.array(model.position_indices, dtype=np.int64),
                 np.array(model.position_references, dtype=float).reshape(n, 3),
                 np.array([i for i, *_ in located], dtype=np.int64),
                 np.array([ref for _, ref, *_ in located], dtype=float).reshape(m, 3),
                 np.array([slot for _, _, slot, _ in located], dtype=np.int64),
-                float(model.solver.step_s), self.stations, self.points, self.guesses,
+                float(model.step_s), self.stations, self.points, self.guesses,
                 self.rows, feeder.feed_rows, self.element_feeds,
                 model.irregularities.tables(arrays=True), SLOPE_STEP, float(limit))
         profile_rows = getattr(feeder, "profile_rows", None)

@@ -89,7 +89,7 @@ class SymbolicContacts:
     def __init__(self, model) -> None:
         self.model = model
         self.params = model.contact
-        self.step = model.solver.step_s
+        self.step = model.step_s
         self.g = model._g  # joint -> global, row-major
         self.inputs: list[dict] = []
         self.functions: list = []  # keep the recorded functions alive

@@ -106,7 +106,7 @@ def track_ahead(model) -> TrackAhead:
     ahead = model.__dict__.get("track_ahead")
     if ahead is None:
         ahead = model.__dict__["track_ahead"] = TrackAhead(
-            model.alignment, model.solver.step_s, machine_code=model.solver.machine_code)
+            model.alignment, model.step_s, machine_code=model.solver.machine_code)
     return ahead
 
 

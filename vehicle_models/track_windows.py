@@ -386,7 +386,7 @@ class TrackWindows:
         """
         sup = self.supports
         for index, window in enumerate(self.names):
-            s = self.station(index, t + self.model.solver.step_s)
+            s = self.station(index, t + self.model.step_s)
             k = 0.5 * (self.vertical_stiffness(s, 1.0) + self.vertical_stiffness(s, -1.0))
             mass = 2.0 * reduced_mass_at_stiffness(k, mass_per_length=sup.mass_per_length,
                                                    bending_stiffness=sup.bending_stiffness)

@@ -24,7 +24,7 @@ def run(out_dir: Path, *, jobs: int | None = None, progress: bool = True) -> dic
     rows = []
     for case in config["cases"]:
         name = case["name"]
-        s = contact_geometry(case["vehicle"], case["track"], overrides=case.get("set", ()),
+        s = contact_geometry(case["vehicle"], case["track"], overrides=case.get("set") or (),
                              out_dir=out / name)
         if progress:
             print(f"contact_geometry {name}: equivalent conicity at 3 mm "

@@ -295,3 +295,48 @@ def test_zone_candidates_against_the_local_minima(s1002_pair):
         assert closed.wheel_lateral == pytest.approx(plain.main(1).wheel_lateral, abs=2e-5)
         assert other.separation > 2e-5
         assert abs(other.wheel_contact_angle - zone) < 0.02  # the zone's edge
+
+
+# --- geometry that cannot be, or is outside service limits (issue 24) ------------------------
+
+def test_flange_clearance_of_the_shipped_pair_and_of_wider_back_spacings():
+    """S1002's flange is 30.8 mm thick 14 mm above the tape circle (EN 13715: 32.5 mm at
+    10 mm, the flank at 70 deg: 32.5 - 4 / tan 70 deg = 31.0 mm): with 1360 mm on 1435 mm
+    (75 - 61.7) / 2 = 6.65 mm per side; 1400 mm leaves -13.3 mm (flanges wider than the
+    gauge)."""
+    from contact.contact_geometry import flange_clearance, flange_thickness
+
+    wheel = load_profile("S1002", kind="wheel")
+    assert flange_thickness(wheel, 0.014) == pytest.approx(0.0310, abs=3e-4)
+    rail = load_profile("UIC60", kind="rail")
+    for fbs, expected in ((1.360, 6.65e-3), (1.370, 1.65e-3), (1.400, -13.35e-3)):
+        pair = contact_pair(wheel, rail, **{**STANDARD, "flange_back_spacing": fbs})
+        assert flange_clearance(pair) == pytest.approx(expected, abs=1e-4)
+    cone = profile_from_points(np.linspace(-0.065, 0.06, 100), -0.05 * np.linspace(-0.065,
+                               0.06, 100), kind="wheel", units="m", flange_back_y=-0.070)
+    assert math.isnan(flange_thickness(cone, 0.014))
+
+
+def test_back_spacing_limits_by_gauge():
+    from contact.contact_geometry import back_spacing_limits
+
+    assert back_spacing_limits(1.435)[:2] == (1.357, 1.363)
+    assert back_spacing_limits(1.450)[:2] == (1.357, 1.363)        # gauge widened in a curve
+    assert back_spacing_limits(1.520)[:2] == (1.437, 1.443)        # 1440 +- 3 mm
+    low, high, basis = back_spacing_limits(1.000)
+    assert (low, high) == pytest.approx((0.922, 0.928)) and "shifted" in basis
+
+
+def test_wheel_off_its_rail_and_the_gauge_point_name_their_parameters():
+    from contact.contact_geometry import PairError, off_rail_side
+
+    wheel, rail = load_profile("S1002", kind="wheel"), load_profile("UIC60", kind="rail")
+    assert off_rail_side(contact_pair(wheel, rail, **STANDARD)) is None
+    wide = contact_pair(wheel, rail, **{**STANDARD, "track_gauge": 1.7})
+    assert off_rail_side(wide) == 1
+    with pytest.raises(PairError, match="does not reach 50 mm") as err:
+        contact_pair(wheel, rail, **{**STANDARD, "gauge_height": 0.050})
+    assert err.value.parameters == ("gauge_height", "rail")
+    with pytest.raises(PairError) as err:
+        contact_pair(wheel, rail, **{**STANDARD, "gauge_height": 0.0})
+    assert err.value.parameters == ("gauge_height",)

@@ -98,3 +98,83 @@ def test_inclining_the_upright_benchmark_rail_back():
     right = np.interp(yt + 0.010, y, z) - zt
     assert left == pytest.approx(right, abs=2e-5)
     assert left == pytest.approx(0.010 ** 2 / (2 * 0.3), abs=3e-5)
+
+
+# --- hostile geometry (issue 24): check_profile_shape ---------------------------------------
+
+def _shipped(name, kind):
+    return load_profile(name, kind=kind).arrays()
+
+
+def test_shape_check_passes_the_shipped_profiles():
+    from contact.profiles import check_profile_shape
+
+    for name, kind in (("S1002", "wheel"), ("UIC60", "rail"), ("UIC60_testbank_upright", "rail")):
+        check_profile_shape(*_shipped(name, kind), kind=kind, units="mm",
+                            flange_back_y=-0.070 if kind == "wheel" else None)
+    check_profile_shape(*s1002_analytic_profile().arrays(), kind="wheel", flange_back_y=-0.070)
+
+
+@pytest.mark.parametrize("factor, words", [(1e3, "width 129.6 m .*1000 times too large"),
+                                           (1e-3, "width 0.1296 mm .*1000 times too small")])
+def test_shape_check_refuses_a_wheel_in_the_wrong_units(factor, words):
+    """S1002 times 1000 (130 m wide: the table's 5e-5 m grid would have 2.6 million points)
+    and divided by 1000 (0.13 mm wide, conicity 1.5e-6 before)."""
+    from contact.profiles import check_profile_shape
+
+    y, z = _shipped("S1002", "wheel")
+    with pytest.raises(ProfileError, match=rf"^w: wheel profile {words}"):
+        check_profile_shape(y * factor, z * factor, kind="wheel", label="w", units="mm")
+    with pytest.raises(ProfileError, match=r"expected 0\.05-0\.3 m"):
+        check_profile_shape(y * factor, z * factor, kind="wheel", label="w", units="mm")
+
+
+@pytest.mark.parametrize("kind, name, shift", [("wheel", "S1002", 0.020),
+                                               ("rail", "UIC60", 0.020),
+                                               ("rail", "UIC60", -0.020)])
+@pytest.mark.parametrize("where", [0.3, 0.5, 0.7])
+def test_shape_check_refuses_a_spike(kind, name, shift, where):
+    """One point 20 mm off (a rail point deeper or higher: 'min() arg is an empty sequence'
+    after 47 s, '`x` must contain at least 2 elements' before)."""
+    from contact.profiles import check_profile_shape
+
+    y, z = _shipped(name, kind)
+    k = int(where * len(y))
+    z = z.copy()
+    z[k] += shift
+    with pytest.raises(ProfileError, match=rf"^p: a spike at y = {y[k] * 1e3:.4g} mm"):
+        check_profile_shape(y, z, kind=kind, label="p")
+
+
+def test_shape_check_refuses_a_two_point_spike_and_keeps_a_coarse_flange():
+    from contact.profiles import check_profile_shape
+
+    y, z = _shipped("S1002", "wheel")
+    raised = z.copy()
+    raised[200:202] += 0.005
+    with pytest.raises(ProfileError, match="a spike"):
+        check_profile_shape(y, raised, kind="wheel")
+    coarse = slice(None, None, 12)       # points 4 mm apart: the flange crest is no spike
+    check_profile_shape(y[coarse], z[coarse], kind="wheel")
+
+
+def test_shape_check_refuses_a_mirrored_wheel_and_a_misplaced_origin():
+    """The S1002 points as written (mirror.y = 1) without the mirror: flange on the field
+    side (conicity null before)."""
+    from contact.profiles import check_profile_shape
+
+    y, z = _shipped("S1002", "wheel")
+    with pytest.raises(ProfileError, match="flange .* on the field side.*mirrored"):
+        check_profile_shape(-y[::-1], z[::-1], kind="wheel")
+    with pytest.raises(ProfileError, match="tape circle .* is outside the points"):
+        check_profile_shape(y + 0.080, z, kind="wheel")
+    with pytest.raises(ProfileError, match="flange_back_y -40 mm is not on the gauge side"):
+        check_profile_shape(y, z, kind="wheel", flange_back_y=-0.040)
+
+
+def test_shape_check_refuses_an_impossible_height():
+    from contact.profiles import check_profile_shape
+
+    y, z = _shipped("UIC60", "rail")
+    with pytest.raises(ProfileError, match=r"rail profile height 385.1 mm .* at most 0.25 m"):
+        check_profile_shape(y, z * 10.0, kind="rail")

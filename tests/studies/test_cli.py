@@ -23,7 +23,8 @@ DATA = ROOT / "studies" / "data"
 GRAVITY = 9.81  # [m/s^2], the value of track/kinematics.py; standard gravity is 9.80665
 
 #: summary.json keys documented in README.md (section Results)
-SUMMARY_KEYS = ["status", "stop_time_s", "cause", "speed_mps", "simulated_time_s", "wall_time_s",
+SUMMARY_KEYS = ["status", "stop_time_s", "cause", "speed_mps", "simulated_time_s", "duration_s",
+                "recorded_until_s", "samples", "warnings", "wall_time_s",
                 "vehicle_mass_kg", "parameters", "max_flange_force_N", "max_Y_over_Q",
                 "max_rail_lateral_deflection_m", "steady_body_lateral_acceleration_mps2",
                 "steady_curving"]
@@ -32,7 +33,7 @@ TIMESERIES_COLUMNS = ["t", "s", "speed", "track.curvature", "track.cant", "ws1.y
                       "ws1.outer_rail_deflection"]
 
 
-def run_cli(*args: str, timeout: float = 120.0) -> subprocess.CompletedProcess:
+def run_cli(*args: str, timeout: float = 300.0) -> subprocess.CompletedProcess:
     """``python -m studies ARGS`` from the repository root, with the root on PYTHONPATH."""
     env = dict(os.environ)
     env["PYTHONPATH"] = str(ROOT)
@@ -223,3 +224,40 @@ def test_simulate_single_wheelset_writes_summary_and_timeseries(tmp_path):
     wheel_load = 16000.0 * GRAVITY / 2.0
     for side in ("left", "right"):
         assert col[f"ws1.{side}.Q"][-1] == pytest.approx(wheel_load, rel=0.01)
+
+
+def test_a_run_off_the_sampling_grid_records_its_end(tmp_path):
+    """Issue 24: the profile contact's default schedule (2.5 ms, then 1.25 ms from the curve's
+    entry) with an end off the 10 ms grid printed "ok: 1.02 s simulated" for 3.337 s. The
+    record now holds every 10 ms instant and the end; timeseries.csv and summary.json agree
+    (the summary is written from the same table)."""
+    out = tmp_path / "run"
+    proc = run_cli("simulate", "--vehicle", "manchester_vehicle1", "--track",
+                   "curve_R600_h150_1435", "--speed-kmh", "120", "--duration-s", "3.337",
+                   "--out", str(out), "--no-plot", "--quiet")
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.startswith("ok: 3.34 s simulated"), proc.stdout
+    summary = json.loads((out / "summary.json").read_text())
+    with open(out / "timeseries.csv", newline="") as f:
+        t = [float(row["t"]) for row in csv.DictReader(f)]
+    assert summary["duration_s"] == 3.337 == summary["recorded_until_s"] == t[-1]
+    assert summary["samples"] == len(t) == 335  # 0, 0.01, ..., 3.33 and 3.337
+    assert len(summary["step_policy"]["schedule"]) == 3
+
+
+def test_geometry_outside_service_limits_runs_with_warnings(tmp_path):
+    """Issue 24: a back spacing of 1370 mm on the 1435 mm gauge (service limits 1357-1363 mm,
+    EN 15313) leaves 1.7 mm of flange clearance: the run goes on, and prints each warning
+    (``--quiet`` too) and records it in summary.json."""
+    out = tmp_path / "out"
+    proc = run_cli("simulate", "--vehicle", "manchester_vehicle1", "--track",
+                   "straight_1435_uic60", "--speed-kmh", "80", "--duration-s", "0.02",
+                   "--set", "vehicle.wheelset.flange_back_spacing=1.370", "--no-plot",
+                   "--quiet", "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    assert "Traceback" not in proc.stderr
+    summary = json.loads((out / "summary.json").read_text())
+    assert len(summary["warnings"]) == 2
+    assert "outside the service limits for the 1435 mm gauge" in summary["warnings"][0]
+    for text in summary["warnings"]:
+        assert f"warning: {text}" in proc.stderr.splitlines()

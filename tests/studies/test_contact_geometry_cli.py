@@ -70,7 +70,8 @@ def test_second_run_reads_the_cache(s1002_run, tmp_path):
     first = json.loads((out / "summary.json").read_text())
     again = json.loads((tmp_path / "again" / "summary.json").read_text())
     assert again["equivalent_conicity_at_3mm"] == first["equivalent_conicity_at_3mm"]
-    assert again["wall_time_s"] < first["wall_time_s"]
+    assert first["table_source"] == "computed"  # a fresh cache folder
+    assert again["table_source"] == "cache"     # read, not computed again
 
 
 def test_conical_override_runs_on_the_profile_track(tmp_path):
@@ -166,3 +167,152 @@ def test_pair_equivalent_conicity_of_a_conical_wheel_is_its_conicity(tmp_path, m
     for amplitude in (0.001, 0.003):
         assert pair_equivalent_conicity(vehicle, track, amplitude_m=amplitude) == \
             pytest.approx(vehicle["wheelset"]["conicity"], rel=1e-3)
+
+
+# --- hostile inputs, second round (issue 24) -------------------------------------------------
+
+from tests.studies.test_profile_files import edited_points as _edited_profile  # noqa: E402
+
+
+def _profiles():
+    from studies.profile_files import PROFILE_DIR
+    return PROFILE_DIR / "MBench_S1002_v3.prw", PROFILE_DIR / "MBench_UIC60_v3.prr"
+
+
+def _geometry(tmp_path, *sets):
+    args = ["contact-geometry", "--vehicle", "manchester_vehicle1", "--track",
+            "straight_1435_uic60", "--out", str(tmp_path / "out")]
+    for item in sets:
+        args += ["--set", item]
+    return run_cli(*args, cache=tmp_path / "cache")
+
+
+@pytest.mark.parametrize("factor, words", [(1e3, "width 129.6 m"), (1e-3, "width 0.1296 mm")])
+def test_wheel_profile_in_the_wrong_units_is_refused_before_the_table(tmp_path, factor, words):
+    """S1002 points times 1000 with the header still in mm hung for > 300 s in _gaps; divided
+    by 1000 it ran 'ok' with conicity 1.5e-6."""
+    wheel = _edited_profile(_profiles()[0], tmp_path / "s1002_scaled.prw",
+                            lambda k, y, z: (y * factor, z * factor))
+    proc = _geometry(tmp_path, f"vehicle.wheelset.profile={wheel}")
+    _one_line_error(proc, "manchester_vehicle1.yaml: wheelset.profile: s1002_scaled.prw:",
+                    f"wheel profile {words}", "expected 0.05-0.3 m", "1000 times too")
+    assert not (tmp_path / "out").exists() and not (tmp_path / "cache").exists()
+
+
+def test_wheel_profile_with_a_spike_is_refused(tmp_path):
+    wheel = _edited_profile(_profiles()[0], tmp_path / "spike.prw",
+                            lambda k, y, z: (y, z + 20.0) if k == 200 else None)
+    proc = _geometry(tmp_path, f"vehicle.wheelset.profile={wheel}")
+    _one_line_error(proc, "manchester_vehicle1.yaml: wheelset.profile: spike.prw: a spike at",
+                    "expected a smooth wheel profile")
+    assert not (tmp_path / "cache").exists()
+
+
+@pytest.mark.parametrize("shift", [20.0, -20.0])
+@pytest.mark.parametrize("point", [60, 250, 400])
+def test_rail_point_20mm_off_is_refused(tmp_path, shift, point):
+    """One rail point 20 mm deeper ended after 47 s with 'min() arg is an empty sequence',
+    20 mm higher with '`x` must contain at least 2 elements'."""
+    rail = _edited_profile(_profiles()[1], tmp_path / "rail.prr",
+                           lambda k, y, z: (y, z + shift) if k == point else None)
+    proc = _geometry(tmp_path, f"track.rail.profile={rail}")
+    _one_line_error(proc, "straight_1435_uic60.yaml: rail.profile: rail.prr: a spike at",
+                    "expected a smooth rail profile")
+    assert not (tmp_path / "cache").exists()
+
+
+@pytest.mark.parametrize("column", [0, 1])
+def test_nan_in_a_profile_line_is_refused_with_the_line(tmp_path, column):
+    wheel = _edited_profile(_profiles()[0], tmp_path / "nan.prw",
+                            lambda k, y, z: ((("nan", z) if column == 0 else (y, "nan"))
+                                             if k == 7 else None))
+    line = next(i for i, t in enumerate(wheel.read_text().splitlines(), 1) if "nan" in t)
+    proc = _geometry(tmp_path, f"vehicle.wheelset.profile={wheel}")
+    _one_line_error(proc, f"manchester_vehicle1.yaml: wheelset.profile: nan.prw: line {line}:",
+                    "expected two finite numbers y z")
+
+
+def test_s1002_csv_without_the_mirror_is_refused(tmp_path):
+    """The benchmark points as a CSV without the header's mirror.y (conicity null before)."""
+    from studies.profile_files import read_points
+
+    y, z, _ = read_points(_profiles()[0])
+    csv_file = tmp_path / "s1002.csv"
+    csv_file.write_text("y,z\n" + "".join(f"{a},{b}\n" for a, b in zip(y, z)))
+    proc = _geometry(tmp_path, f"vehicle.wheelset.profile={csv_file}")
+    _one_line_error(proc, "manchester_vehicle1.yaml: wheelset.profile: s1002.csv:",
+                    "on the field side", "mirrored")
+
+
+@pytest.mark.parametrize("sets", [("vehicle.wheelset.flange_back_spacing=1.400",),
+                                  ("vehicle.wheelset.flange_back_spacing=1.0",
+                                   "track.track_gauge=1.0")])
+def test_flanges_wider_than_the_gauge_are_refused(tmp_path, sets):
+    """1.400 m on 1435 mm gave conicity 0.845 and 'flange contact from nan mm'."""
+    proc = _geometry(tmp_path, *sets)
+    _one_line_error(proc, "manchester_vehicle1.yaml: wheelset.flange_back_spacing: the flanges "
+                    "are wider than the gauge", "track_gauge", "straight_1435_uic60.yaml",
+                    "expected wheelset.flange_back_spacing below")
+    assert not (tmp_path / "cache").exists()
+
+
+@pytest.mark.parametrize("item, fragment", [
+    ("track.track_gauge=2.0", "straight_1435_uic60.yaml: track_gauge: expected a number in "
+                              "[1, 1.7] [m], got 2.0"),
+    ("track.track_gauge=1.7", "straight_1435_uic60.yaml: track_gauge (with "
+                              "manchester_vehicle1.yaml: wheelset.flange_back_spacing): the "
+                              "left wheel is off its rail"),
+    ("track.gauge_height=0", "straight_1435_uic60.yaml: gauge_height: expected a number in "
+                             "[0.005, 0.025] [m], got 0"),
+    ("vehicle.wheelset.profile_format.flange_back_y=0",
+     "manchester_vehicle1.yaml: wheelset.profile_format.flange_back_y: expected a number"),
+])
+def test_gauge_keys_are_refused_under_their_own_names(tmp_path, item, fragment):
+    """Values the schema accepted used to be refused later under another key ('the left
+    wheel is off its rail at shift 0.00 mm', 'rail.profile: gauge_height must be
+    positive')."""
+    _one_line_error(_geometry(tmp_path, item), fragment)
+
+
+def test_back_spacing_outside_service_limits_runs_with_warnings(tmp_path):
+    """1.370 m on 1435 mm: possible (1.7 mm flange play) but outside 1357-1363 mm."""
+    proc = _geometry(tmp_path, "vehicle.wheelset.flange_back_spacing=1.370")
+    assert proc.returncode == 0, proc.stderr
+    assert "Traceback" not in proc.stderr
+    warned = [line for line in proc.stderr.splitlines() if line.startswith("warning: ")]
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert [f"warning: {w}" for w in summary["warnings"]] == warned and len(warned) == 2
+    assert "wheelset.flange_back_spacing 1370 mm is outside the service limits for the 1435 " \
+           "mm gauge (1357 mm to 1363 mm" in warned[0]
+    assert "flange clearance 1.7 mm per side" in warned[1]
+
+
+def test_shipped_pair_has_no_warnings(s1002_run):
+    out, _, proc = s1002_run
+    assert json.loads((out / "summary.json").read_text())["warnings"] == []
+    assert "warning" not in proc.stderr
+
+
+def test_table_without_tread_contact_is_refused():
+    """After the table: a centred wheelset touching on a flange (contact angle above 45 deg)
+    is no contact geometry of a wheel on its rails."""
+    import math
+
+    from contact.contact_geometry import conical_table
+    from studies.contact_geometry import _check_table
+    from studies.parameters import ParameterError, load_track, load_vehicle
+
+    vehicle, track = load_vehicle("manchester_vehicle1"), load_track("straight_1435_uic60")
+    table = conical_table(nominal_radius=0.46, conicity=0.15, flange_clearance=0.007,
+                          flange_angle=1.2)
+    _check_table(table, vehicle, track)
+    table.columns["right.contact_angle_rad"] = [1.2] * len(table.shifts)
+    with pytest.raises(ParameterError, match=r"^manchester_vehicle1.yaml: wheelset.profile "
+                       r"\(with straight_1435_uic60.yaml: rail.profile\): no tread contact: "
+                       "with the wheelset centred the right wheel touches its rail at a "
+                       "contact angle of 68.8 deg"):
+        _check_table(table, vehicle, track)
+    table.columns["right.contact_angle_rad"] = [0.05] * len(table.shifts)
+    table.columns["rolling_radius_difference_m"][3] = math.nan
+    with pytest.raises(ParameterError, match="no contact found at lateral shift -14.85 mm"):
+        _check_table(table, vehicle, track)

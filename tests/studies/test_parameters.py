@@ -463,3 +463,55 @@ def test_the_calibrated_wear_coefficient_is_gone_and_the_wear_law_is_a_choice(tm
     path = _edited(tmp_path, "tracks", "straight", "  wear_law: usfd", "  wear_law: calibrated")
     assert "contact.wear_law: expected one of 'usfd', 'archard_jendel'" in str(
         _error(load_track, path))
+
+
+# --- issue 24: quoted numbers in files, schema ranges the later checks need ------------------
+
+def test_quoted_number_in_a_file_is_refused_as_a_string(tmp_path):
+    """A quoted '0.15' is text in YAML: refused naming its type; the unquoted forms that YAML
+    1.1 reads as strings (4.2e4, 1e7) are numbers."""
+    line = next(t for t in (P.DATA_DIR / "vehicles" / f"{COACH}.yaml").read_text()
+                .splitlines() if t.strip().startswith("conicity:"))
+    value = line.split(":", 1)[1].split("#")[0].strip()
+    path = _edited(tmp_path, "vehicles", COACH, line, line.replace(value, f"'{value}'", 1))
+    err = _error(load_vehicle, path)
+    assert str(err) == (f"{path}: wheelset.conicity: expected a number in [0, 0.5] [-], got "
+                        f"the string '{value}' (a quoted value in YAML is text)")
+    assert err.key == "wheelset.conicity" and "\n" not in str(err)
+    path = _edited(tmp_path, "vehicles", COACH, "  mass: 42000.0 ", "  mass: '4.2e4' ")
+    assert "got the string '4.2e4'" in str(_error(load_vehicle, path))
+    path = _edited(tmp_path, "vehicles", COACH, "  mass: 42000.0 ", "  mass: 42e3 ")
+    assert load_vehicle(path)["car_body"]["mass"] == 42000.0
+
+
+def test_number_text_from_overrides_is_still_accepted():
+    """--set values are text: 1.0, '1.0' and 4.5e4 keep working, from the parsed command line
+    and from a Python mapping."""
+    sets = parse_overrides(["vehicle.wheelset.conicity=0.25", "vehicle.car_body.mass=4.5e4",
+                            "vehicle.wheelset.flange_angle='1.2'"])
+    v = load_vehicle(COACH, overrides=sets["vehicle"])
+    assert v["wheelset"]["conicity"] == 0.25 and v["car_body"]["mass"] == 45000.0
+    assert v["wheelset"]["flange_angle"] == 1.2
+    v = load_vehicle(COACH, overrides={"primary_suspension.stiffness": ["1e7", 2e6, "3e6"]})
+    assert v["primary_suspension"]["stiffness"] == [1e7, 2e6, 3e6]
+
+
+@pytest.mark.parametrize("key, value, expected", [
+    ("track_gauge", 2.0, "track_gauge: expected a number in [1, 1.7] [m], got 2.0"),
+    ("gauge_height", 0, "gauge_height: expected a number in [0.005, 0.025] [m], got 0"),
+])
+def test_gauge_ranges_are_those_the_contact_geometry_needs(key, value, expected):
+    err = _error(load_track, "straight_1435_uic60", overrides={key: value})
+    assert str(err) == f"straight_1435_uic60.yaml: {expected}" and err.key == key
+    assert load_track("straight_1435_uic60", overrides={key: {"track_gauge": 1.668,
+                      "gauge_height": 0.016}[key]})[key] > 0
+
+
+def test_flange_back_ranges():
+    err = _error(load_vehicle, "manchester_vehicle1",
+                 overrides={"wheelset.flange_back_spacing": 1.8})
+    assert "wheelset.flange_back_spacing: expected a number in [0.9, 1.65] [m]" in str(err)
+    err = _error(load_vehicle, "manchester_vehicle1",
+                 overrides={"wheelset.profile_format.flange_back_y": 0.0})
+    assert "wheelset.profile_format.flange_back_y: expected a number in [-0.1, -0.03] [m]" \
+        in str(err)

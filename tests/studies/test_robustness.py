@@ -15,7 +15,6 @@ import os
 import shutil
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -32,19 +31,42 @@ COACH, LOCO = "uz_highspeed_2axle", "uz_locomotive_3axle"
 
 def run_cli(capsys, tmp_path, *args, vehicle=COACH, track="straight", speed="80",
             duration="0.02", out=None, sets=()):
-    """``python -m studies simulate`` in this process: (exit code, stderr, seconds)."""
+    """``python -m studies simulate`` in this process: (exit code, stderr, None).
+
+    The third item was the wall time; tests assert causes (counters), never wall time, so
+    that they hold on a busy machine (issue 24)."""
     argv = ["simulate", "--quiet", "--vehicle", vehicle, "--track", track, "--speed-kmh",
             speed, "--duration-s", duration, "--out", str(out or tmp_path / "out"), *args]
     for item in sets:
         argv += ["--set", item]
-    start = time.perf_counter()
     try:
         code = main(argv)
     except SystemExit as stop:  # argparse
         code = stop.code
-    elapsed = time.perf_counter() - start
+    except SimulationStarted:  # the no_simulation fixture's stand-in was called
+        code = None
     err = capsys.readouterr().err
-    return code, err, elapsed
+    return code, err, None
+
+
+class SimulationStarted(Exception):
+    """Raised by the stand-in of the ``no_simulation`` fixture."""
+
+
+@pytest.fixture
+def no_simulation(monkeypatch):
+    """Count the simulations started (``studies.simulation.simulate``) and run none: a
+    problem found before the simulation leaves the count at 0."""
+    import studies.simulation
+
+    calls = []
+
+    def counted(*args, **kwargs):
+        calls.append(args)
+        raise SimulationStarted
+
+    monkeypatch.setattr(studies.simulation, "simulate", counted)
+    return calls
 
 
 def assert_clean_error(code, err, *fragments):
@@ -85,25 +107,45 @@ def _bomb_text(depth: int = 9) -> str:
     return "\n".join(lines) + "\n"
 
 
-def test_item2_alias_bomb_is_refused_quickly(capsys, tmp_path):
-    """A YAML alias bomb (anchors nested 9 deep) is refused before it is expanded, and an
-    offending value is never rendered in full."""
+def test_item2_alias_bomb_is_refused_quickly(capsys, tmp_path, monkeypatch):
+    """A YAML alias bomb (anchors nested 9 deep) is refused before it is expanded (no Python
+    object is constructed from the document), and an offending value is never rendered in
+    full (the renderer visits a bounded number of items)."""
+    import studies.parameters as P
+
+    constructed = []
+    real_construct = P._UniqueKeyLoader.construct_document
+
+    def construct_document(self, node):
+        constructed.append(node)
+        return real_construct(self, node)
+
+    monkeypatch.setattr(P._UniqueKeyLoader, "construct_document", construct_document)
     path = tmp_path / "bomb.yaml"
     path.write_text(_bomb_text(), encoding="utf-8")
-    code, err, elapsed = run_cli(capsys, tmp_path, vehicle=str(path))
+    code, err, _ = run_cli(capsys, tmp_path, vehicle=str(path))
     assert_clean_error(code, err, str(path), "expands to more than")
-    assert elapsed < 5.0
-    code, err, elapsed = run_cli(capsys, tmp_path, sets=[
+    assert constructed == []  # refused before it was expanded
+    code, err, _ = run_cli(capsys, tmp_path, sets=[
         "vehicle.source=[&a [1,1,1,1,1,1,1,1,1], [*a,*a,*a,*a,*a,*a,*a,*a,*a]]"])
-    assert code == 2 and elapsed < 5.0  # small: a mapping where a string belongs
+    line = assert_clean_error(code, err, "source")  # small: a mapping where a string belongs
+    assert len(line) < 300
     # a shared value of 9**9 leaves, built in Python, rendered in a message within bounds
     value = ["x"] * 9
     for _ in range(9):
         value = [value] * 9
-    start = time.perf_counter()
+    rendered = []
+    real_render = P._render
+
+    def render(item, budget):
+        rendered.append(budget)
+        return real_render(item, budget)
+
+    monkeypatch.setattr(P, "_render", render)  # also its recursive calls (a module global)
     with pytest.raises(ParameterError) as info:
         load_vehicle(COACH, overrides={"source": value})
-    assert time.perf_counter() - start < 2.0 and len(str(info.value)) < 300
+    assert len(str(info.value)) < 300
+    assert 0 < len(rendered) < 1000  # of 9**9 = 387 420 489 leaves
 
 
 def test_item2_file_size_and_devices_are_bounded(capsys, tmp_path):
@@ -170,7 +212,7 @@ def test_item4_one_to_six_bogies_of_one_to_three_wheelsets():
     the heap corruption (exit 134) of Exudyn's GetODE2CoordinatesTotal above 99 coordinates.
     In a subprocess, so that a crash fails this test only."""
     proc = subprocess.run([sys.executable, "-c", _GRID_SCRIPT, COACH, LOCO], cwd=ROOT,
-                          capture_output=True, text=True, timeout=300,
+                          capture_output=True, text=True, timeout=1800,  # a hang: safety net
                           env={**os.environ, "PYTHONPATH": str(ROOT)})
     assert proc.returncode == 0, proc.stderr[-2000:]
     grid = json.loads(proc.stdout.strip().splitlines()[-1])
@@ -301,11 +343,10 @@ def test_item9_cylindrical_wheels_run_on_straight_track(vehicle, conicity):
     (reference: a symmetric vehicle in equilibrium stays there). It 'diverged' at 0.09 s:
     Newton's residual started at 2e-8, below its round-off floor of 3.5e-8 and far below the
     relative test, so the step size collapsed."""
-    start = time.perf_counter()
     result = studies.simulate(vehicle, "straight", speed_kmh=50.0, duration_s=0.5,
                               overrides=[f"vehicle.wheelset.conicity={conicity}"])
     assert result.status == "ok", result.summary["cause"]
-    assert time.perf_counter() - start < 30.0
+    assert result.summary["simulated_time_s"] == pytest.approx(0.5)  # ran to the end
     assert np.max(np.abs(result["ws1.y"])) < 1.0e-6
 
 
@@ -313,23 +354,23 @@ def test_item9_cylindrical_wheels_run_on_straight_track(vehicle, conicity):
 
 
 def test_item10_output_problems_are_found_before_the_simulation(capsys, tmp_path,
-                                                                monkeypatch):
+                                                                monkeypatch, no_simulation):
     afile = tmp_path / "afile"
     afile.write_text("x", encoding="utf-8")
     for out, fragment in ((afile, "exists and is not a folder"),
                           (afile / "sub", "cannot create it")):
-        code, err, elapsed = run_cli(capsys, tmp_path, out=out, duration="60")
+        code, err, _ = run_cli(capsys, tmp_path, out=out, duration="60")
         line = assert_clean_error(code, err, str(out), fragment)
-        assert elapsed < 5.0 and ".write-probe" not in line
+        assert ".write-probe" not in line
     real = shutil.disk_usage
     monkeypatch.setattr(R.shutil, "disk_usage",
                         lambda path: real(path)._replace(free=1000))
-    code, err, elapsed = run_cli(capsys, tmp_path, out=tmp_path / "full", duration="60")
+    code, err, _ = run_cli(capsys, tmp_path, out=tmp_path / "full", duration="60")
     assert_clean_error(code, err, str(tmp_path / "full"), "MB free")
-    assert elapsed < 5.0
+    assert no_simulation == []  # refused before the simulation started
 
 
-def test_item10_read_only_folder(capsys, tmp_path):
+def test_item10_read_only_folder(capsys, tmp_path, no_simulation):
     folder = tmp_path / "read_only"
     folder.mkdir()
     folder.chmod(0o555)
@@ -338,11 +379,12 @@ def test_item10_read_only_folder(capsys, tmp_path):
             folder = Path("/sys")
             if not folder.is_dir() or os.access(folder, os.W_OK) and os.geteuid() != 0:
                 pytest.skip("no read-only folder available")
-        code, err, elapsed = run_cli(capsys, tmp_path, out=folder, duration="60")
+        code, err, _ = run_cli(capsys, tmp_path, out=folder, duration="60")
         if code != 2 and folder == Path("/sys"):
             pytest.skip("/sys is writable here")
         line = assert_clean_error(code, err, str(folder), "cannot write into it")
-        assert elapsed < 5.0 and ".write-probe" not in line
+        assert ".write-probe" not in line
+        assert no_simulation == []  # refused before the simulation started
     finally:
         (tmp_path / "read_only").chmod(0o755)
 

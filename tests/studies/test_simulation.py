@@ -83,3 +83,14 @@ def test_bad_initial_state_option_is_a_clear_error(tmp_path):
     assert proc.returncode == 2
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("error:") and "--initial-state" in lines[0]
+
+
+def test_shipped_cases_have_no_geometry_warnings():
+    """The shipped profile pair is within service limits (EN 15313 back spacing 1357-1363 mm
+    on 1435 mm gauge): ``summary["warnings"]`` stays empty; a conical wheel has none."""
+    from studies.contact_geometry import geometry_warnings
+    from studies.parameters import load_track, load_vehicle
+
+    assert geometry_warnings(load_vehicle("uz_highspeed_2axle"), load_track("straight")) == []
+    assert geometry_warnings(load_vehicle("manchester_vehicle1"),
+                             load_track("straight_1435_uic60")) == []

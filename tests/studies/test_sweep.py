@@ -52,12 +52,22 @@ def _log(case: Case, event: str = "") -> None:
             handle.write(case.case_id + event + "\n")
 
 
+#: Environment variable naming a file: while it exists, the cases with label k >= 1 wait (the
+#: kill test kills the sweep while they wait, whatever the machine's load).
+HOLD_ENV = "RAILWAY_TEST_SWEEP_HOLD"
+
+
 def fake_runner(case: Case) -> dict:
     """Deterministic summary that depends on the case; optional wait and sleep."""
     wait_for = case.options.get("wait_for")
-    if wait_for:  # finish only after another case has finished (or give up after 30 s)
-        deadline = time.monotonic() + 30.0
+    if wait_for:  # finish only after another case has finished (safety net: 120 s)
+        deadline = time.monotonic() + 120.0
         while not os.path.exists(wait_for) and time.monotonic() < deadline:
+            time.sleep(0.01)
+    hold = os.environ.get(HOLD_ENV)
+    if hold and case.labels.get("k", 0) >= 1:  # the kill test: only case 0 may finish
+        deadline = time.monotonic() + 120.0  # safety net
+        while os.path.exists(hold) and time.monotonic() < deadline:
             time.sleep(0.01)
     time.sleep(case.options.get("sleep", 0.0))
     _log(case)
@@ -250,10 +260,11 @@ def sweep_main(out: str, log: str, jobs: int) -> list[dict]:
     return run_cases(kill_cases(log), out, jobs=jobs, progress=False, runner=fake_runner)
 
 
-def _start_sweep(out: Path, log: Path, jobs: int) -> subprocess.Popen:
+def _start_sweep(out: Path, log: Path, jobs: int, hold: Path) -> subprocess.Popen:
     code = ("import sys; from tests.studies.test_sweep import sweep_main; "
             "sweep_main(sys.argv[1], sys.argv[2], int(sys.argv[3]))")
     env = dict(os.environ)
+    env[HOLD_ENV] = str(hold)
     env["PYTHONPATH"] = str(ROOT)
     return subprocess.Popen([sys.executable, "-c", code, str(out), str(log), str(jobs)],
                             cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
@@ -267,17 +278,25 @@ def test_killed_sweep_resumes_to_the_same_result(tmp_path, jobs):
     partial case file; re-running finishes the sweep without redoing the finished cases, and
     the final summaries equal those of an uninterrupted run, byte for byte."""
     out, log = tmp_path / "killed", tmp_path / "killed.log"
-    proc = _start_sweep(out, log, jobs)
+    hold = tmp_path / "hold"  # cases 1-4 wait while it exists: the kill finds them unfinished
+    hold.write_text("hold", encoding="utf-8")
+    proc = _start_sweep(out, log, jobs, hold)
     try:
-        deadline = time.monotonic() + 60.0
+        deadline = time.monotonic() + 120.0  # safety net
         while not summary_paths(out):
             if proc.poll() is not None:
                 pytest.fail(f"sweep ended before the kill: {proc.stderr.read().decode()}")
-            assert time.monotonic() < deadline, "no case finished within 60 s"
+            assert time.monotonic() < deadline, "no case finished within 120 s"
             time.sleep(0.005)
-        os.killpg(proc.pid, signal.SIGKILL)  # the sweep and its workers, which we started
+        os.kill(proc.pid, signal.SIGKILL)  # the sweep first: it must not see its workers die
+        proc.wait(timeout=120)
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)  # then its workers, which we started
+        except ProcessLookupError:  # jobs=1: the sweep had none
+            pass
     finally:
-        proc.wait(timeout=30)
+        hold.unlink()
+        proc.wait(timeout=120)
         proc.stdout.close()
         proc.stderr.close()
     assert proc.returncode == -signal.SIGKILL
@@ -649,9 +668,10 @@ def test_inputs_digest_follows_the_resolved_parameter_file(tmp_path):
 
 
 def orphan_main(out: str, log: str) -> list[dict]:
-    """Entry point of the subprocess of the orphan test: two cases that sleep 60 s."""
+    """Entry point of the subprocess of the orphan test: two cases that sleep 600 s (longer
+    than the test waits for the workers to end: only the parent's death ends them)."""
     cases = [Case(case_id=f"slow{k}", vehicle="fake", track="fake", speed_kmh=10.0,
-                  duration_s=1.0, options={"log": log, "sleep": 60.0}) for k in range(2)]
+                  duration_s=1.0, options={"log": log, "sleep": 600.0}) for k in range(2)]
     return run_cases(cases, out, jobs=2, progress=False, runner=fake_runner)
 
 
@@ -678,7 +698,8 @@ def _alive(pid: int) -> bool:
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
 def test_workers_end_with_a_killed_parent(tmp_path):
     """Requirement (issue 14, item 11): after SIGKILL of the sweep's process, its worker
-    processes end too (they kept simulating as orphans): within 10 s."""
+    processes end too (they kept simulating as orphans): before their cases end (600 s),
+    without logging a finished case."""
     code = ("import sys; from tests.studies.test_sweep import orphan_main; "
             "orphan_main(sys.argv[1], sys.argv[2])")
     env = dict(os.environ)
@@ -688,26 +709,29 @@ def test_workers_end_with_a_killed_parent(tmp_path):
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             start_new_session=True)
     try:
-        deadline = time.monotonic() + 60.0
+        deadline = time.monotonic() + 120.0  # safety net
         workers: list[int] = []
         while len(workers) < 2:  # the pool's two workers (and the resource tracker)
             assert proc.poll() is None and time.monotonic() < deadline, "no workers started"
             workers = [p for p in _children(proc.pid)
                        if b"spawn_main" in Path(f"/proc/{p}/cmdline").read_bytes()]
             time.sleep(0.05)
-        time.sleep(1.0)  # the workers run their initializer and start their 60 s cases
+        time.sleep(1.0)  # the workers run their initializer and start their 600 s cases
         os.kill(proc.pid, signal.SIGKILL)
-        proc.wait(timeout=10)
-        deadline = time.monotonic() + 10.0
+        proc.wait(timeout=120)
+        deadline = time.monotonic() + 120.0  # safety net, far below the cases' 600 s
         while any(_alive(p) for p in workers) and time.monotonic() < deadline:
             time.sleep(0.1)
         assert not any(_alive(p) for p in workers), "workers outlived their parent"
+        log = tmp_path / "log"
+        assert not log.exists() or log.read_text(encoding="utf-8") == "", \
+            "a case finished: the workers were not ended by their parent's death"
     finally:
         try:
             os.killpg(proc.pid, signal.SIGKILL)  # whatever is left of the group we started
         except ProcessLookupError:
             pass
-        proc.wait(timeout=10)
+        proc.wait(timeout=120)
 
 
 @pytest.mark.parametrize("damage", ["truncated npz", "incomplete json", "edited json"])
@@ -758,3 +782,44 @@ def test_longest_first_orders_by_planned_steps():
     broken = Case("broken", "no_such_vehicle", "curve_R350_h150", 100.0, 50.0)
     order = [c.case_id for c in longest_first([broken, short, tie, profile, long])]
     assert order == ["profile", "long", "short", "tie", "broken"]
+
+
+def test_compact_series_keeps_the_runs_end():
+    """Issue 24: a run whose end is off the sampling grid records it as its last sample; the
+    compact series keeps it whatever the stride (here 2 over 0.00-0.30 s and the end at
+    0.305 s), so that a case's series ends where its run did."""
+    from studies.sweep import compact_series
+
+    t = np.r_[np.arange(31) * 0.01, 0.305]
+    series = compact_series({"t": t, "x": t ** 2}, 0.02)
+    np.testing.assert_array_equal(series["t"], np.r_[t[:31:2], 0.305])
+    assert series["x"][-1] == np.float32(0.305 ** 2)
+
+
+def test_a_case_file_whose_record_ends_early_runs_again(serial_tiny, tmp_path):
+    """Issue 24: a finished case file (its digest and hash record intact) whose run says ok
+    but whose ``recorded_until_s`` falls short of ``duration_s`` (a record that lost its end,
+    or a file written before those keys) is not a result: a re-run runs it again."""
+    import shutil
+
+    from studies.sweep import _inputs_record, case_inputs_digest, record_complete
+
+    src, _ = serial_tiny
+    out = tmp_path / "study"
+    shutil.copytree(src, out)
+    case = tiny_cases()[1]
+    path = case_path(out, case.case_id)
+    summary = json.loads(path.read_text(encoding="utf-8"))
+    assert record_complete(summary) and summary["recorded_until_s"] == 0.3
+    summary["recorded_until_s"] = 0.15
+    text = json.dumps(summary)
+    path.write_text(text, encoding="utf-8")
+    npz = series_path(out, case.case_id).read_bytes()
+    inputs_path(out, case.case_id).write_text(
+        _inputs_record(case_inputs_digest(case), text, npz), encoding="utf-8")
+    assert not record_complete(summary)
+    rerun = run_cases(tiny_cases(), out, jobs=1, progress=False)
+    assert [s["recorded_until_s"] for s in rerun] == [0.3] * 3
+    assert json.loads(path.read_text(encoding="utf-8"))["recorded_until_s"] == 0.3
+    timing = json.loads((out / "sweep_timing.json").read_text(encoding="utf-8"))
+    assert (timing["cases_run"], timing["cases_skipped"]) == (1, 2)

@@ -154,3 +154,46 @@ def test_generic_coupling_runs_as_the_connectors_on_profiles():
     for key in [f"ws{i}.{side}.flange" for i in range(1, 5) for side in ("left", "right")]:
         scale = np.abs(connectors[key]).max()
         assert np.abs(generic[key] - connectors[key]).max() <= 1e-8 * scale, key
+
+
+def test_a_wheelset_that_leaves_the_contact_table_stops_the_run(monkeypatch):
+    """Issue 24: the table ends at +-15 mm and was extrapolated beyond it (a 20 mm start
+    derailed at 0.09 s with no flange force). A wheelset past the table's edge stops the run
+    with that cause, in the machine-code PreStep and in its Python path alike; here the edge
+    is moved to 4 mm, which the leading wheelset, pressed into its flange (about 6 mm) in the
+    R = 600 m curve, must cross."""
+    import studies
+    import vehicle_models.assembly as assembly
+    from vehicle_models.contact_kinds.profile import ProfileContactKind
+
+    build = ProfileContactKind.__init__
+
+    def narrow(kind, model, table):
+        build(kind, model, table)
+        kind.table_edge_m = 0.004
+
+    monkeypatch.setattr(ProfileContactKind, "__init__", narrow)
+    causes = []
+    for python in (False, True):
+        with monkeypatch.context() as patch:
+            if python:
+                patch.setattr(assembly, "step_feed", lambda model: None)
+            result = studies.simulate("manchester_vehicle1", "curve_R600_h150_1435",
+                                      speed_kmh=120.0, duration_s=1.0,
+                                      initial_station_m=300.0, initial_state="centred")
+        assert result.status == "derailed"
+        assert result.summary["pre_step_code"] == ("python" if python else "numba")
+        causes.append(result.summary["cause"])
+    assert causes[0] == causes[1] and "the contact table's 4.0 mm" in causes[0]
+
+
+def test_a_start_beyond_the_contact_table_is_refused(straight):
+    """A 20 mm initial displacement on the +-15 mm table: refused before the run, naming the
+    option and the table's range."""
+    from vehicle_models.assembly import IncompatibleParameters
+
+    veh, trk, table = straight
+    with pytest.raises(IncompatibleParameters, match=r"initial_lateral_m 0.02 m: expected less "
+                                                     r"than the contact table's 0.015 m"):
+        VehicleModel(veh, trk, speed=SPEED, solver=SolverSettings(), initial_lateral=0.02,
+                     contact_table=table)

@@ -22,7 +22,7 @@ from studies.simulation import resolve_case
 from track import Alignment
 from vehicle_models.solver_settings import (SCHEDULE_AFTER_M, SCHEDULE_BEFORE_M,
                                             SCHEDULE_MIN_COARSE_S, SolverSettings,
-                                            alignment_kinks, step_schedule)
+                                            alignment_kinks, run_to_end, step_schedule)
 
 
 def test_kinks_of_the_shipped_curve():
@@ -158,3 +158,116 @@ def test_a_track_without_kinks_runs_at_the_coarse_step(monkeypatch):
     assert result.summary["step_policy"]["coarse_step_s"] == 2.5e-3
     assert result.summary["parameters"]["solver"]["step_s"] == 1.25e-3
     np.testing.assert_allclose(np.diff(result["t"]), 0.005, rtol=1e-6)
+
+
+# ------------------------------------------------------------------ complete records (issue 24)
+#: Sampling periods [s] and the divisions of a period into fine and coarse steps drawn by the
+#: property checks below: (period / fine step, period / coarse step), the coarse a multiple
+#: of the fine step.
+PERIODS = (0.004, 0.005, 0.008, 0.01, 0.02)
+DIVISIONS = ((1, 1), (2, 1), (2, 2), (4, 2), (4, 1), (5, 5), (5, 1), (8, 4), (10, 5), (10, 2))
+
+
+def _whole_steps(length: float, step: float) -> bool:
+    return abs(length / step - round(length / step)) < 1e-6 and round(length / step) >= 1
+
+
+@settings(max_examples=300, deadline=None)
+@given(kinks=st.lists(st.floats(-50.0, 900.0), max_size=6), speed=st.floats(5.0, 90.0),
+       start=st.floats(-20.0, 300.0), duration=st.floats(0.001, 30.0),
+       period=st.sampled_from(PERIODS), division=st.sampled_from(DIVISIONS),
+       coarse=st.booleans())
+def test_the_schedule_covers_the_run_in_whole_steps(kinks, speed, start, duration, period,
+                                                    division, coarse):
+    """Whatever the duration (on the sampling grid or not), steps, sampling period and kinks:
+    the stretches cover [0, duration] without gap or overlap, each in a whole number of equal
+    steps not above its nominal step (Exudyn takes ``numberOfSteps`` equal steps), every
+    stretch but a last short tail on the sampling grid at both ends."""
+    fine, wide = period / division[0], period / division[1]
+    stretches = (step_schedule(kinks, start_station_m=start, speed_mps=speed,
+                               duration_s=duration, front_m=10.75, rear_m=-10.75, step_s=fine,
+                               coarse_step_s=wide, period_s=period)
+                 if coarse else ((0.0, duration, fine),))
+    schedule = run_to_end(stretches, duration_s=duration, period_s=period)
+    assert schedule[0][0] == 0.0 and schedule[-1][1] == duration
+    for (_, b0, _), (a1, _, _) in zip(schedule, schedule[1:]):
+        assert b0 == a1
+    on_grid = [abs(x / period - round(x / period)) < 1e-6 for a, b, _ in schedule
+               for x in (a, b)]
+    assert all(on_grid[:-1]), "a stretch boundary inside the run is off the sampling grid"
+    for (a, b, h), (_, _, nominal) in zip(schedule, stretches + (stretches[-1],) * 2):
+        assert b > a and _whole_steps(b - a, h) and h <= max(fine, wide) * (1 + 1e-12)
+    if len(schedule) > len(stretches):  # a tail was cut off: shorter than one period
+        assert schedule[-1][1] - schedule[-1][0] < period
+        assert schedule[-1][2] <= stretches[-1][2] * (1 + 1e-12)
+
+
+@settings(max_examples=25, deadline=None)
+@given(duration=st.floats(0.05, 2.5), station=st.floats(-10.0, 60.0),
+       speed=st.floats(40.0, 160.0), period=st.sampled_from(PERIODS),
+       division=st.sampled_from(DIVISIONS), coarse=st.booleans())
+def test_a_run_records_every_sample_up_to_its_end(duration, station, speed, period, division,
+                                                  coarse):
+    """Real runs (``uz_highspeed_2axle`` starting centred on the straight before the curve's
+    entry transition at 50 m, so that a kink falls into many of them): status ok, the time
+    column strictly increasing, every sample but the last on the sampling grid, and the last
+    at the requested duration; ``summary.json``'s span says the same."""
+    fine, wide = period / division[0], period / division[1]
+    options = {"coarse_step_s": wide} if coarse else {}
+    result = studies.simulate("uz_highspeed_2axle", "curve_R350_h150", speed_kmh=speed,
+                              duration_s=duration, initial_station_m=station,
+                              initial_state="centred", step_s=fine, output_step_s=period,
+                              newton_relative_tolerance=1e-3, **options)
+    assert result.status == "ok", result.summary["cause"]
+    t = result["t"]
+    assert np.all(np.diff(t) > 0.0)
+    ticks = t[:-1] / period
+    np.testing.assert_allclose(ticks, np.arange(len(ticks)), atol=1e-6)
+    assert abs(t[-1] - duration) <= 1e-9 * max(1.0, duration)
+    expected = int(np.floor(duration / period + 1e-6)) + 1
+    if abs(duration / period - round(duration / period)) >= 1e-6:
+        expected += 1  # the end itself, off the grid
+    assert len(t) == expected == result.summary["samples"]
+    assert result.summary["recorded_until_s"] == t[-1]
+    assert result.summary["duration_s"] == duration
+
+
+@pytest.mark.slow
+def test_the_steering_wear_case_that_lost_its_last_stretch():
+    """Issue 24's case: ``steering_wear`` at 70 km/h to 75 % of the curve (20.1857 s, off the
+    10 ms grid, the last stretch at 10 ms) recorded 1 034 samples ending at 10.33 s and said
+    ok; it must record 2 020 (2 019 grid instants from 0 to 20.18 s and the end)."""
+    duration = 20.185714285714283
+    result = studies.simulate("uz_highspeed_2axle", "curve_R350_h150", speed_kmh=70,
+                              duration_s=duration, step_s=0.005, coarse_step_s=0.01,
+                              newton_relative_tolerance=1e-3)
+    assert result.status == "ok"
+    assert [h for *_, h in result.summary["step_policy"]["schedule"]][:3] == [0.01, 0.005, 0.01]
+    assert len(result["t"]) == 2020 and result["t"][-1] == duration
+    assert result["t"][-2] == pytest.approx(20.18)
+
+
+def test_a_record_that_ends_early_is_an_error(monkeypatch):
+    """A run whose record stops short of its duration for any reason but derailment or
+    divergence says ``error``, not ``ok``: here the last stretch is skipped."""
+    solve_stretch = assembly.VehicleModel._solve_stretch
+
+    def skip_last(model, ss, *, keep_state):
+        return True if not keep_state else solve_stretch(model, ss, keep_state=keep_state)
+
+    monkeypatch.setattr(assembly.VehicleModel, "_solve_stretch", skip_last)
+    result = studies.simulate("uz_highspeed_2axle", "curve_R350_h150", speed_kmh=100,
+                              duration_s=1.5, initial_station_m=20.0, initial_state="centred",
+                              step_s=2e-3, coarse_step_s=4e-3, output_step_s=8e-3)
+    assert len(result.summary["step_policy"]["schedule"]) > 1
+    assert result.status == "error"
+    assert result.summary["cause"].startswith("record incomplete")
+    assert result.summary["recorded_until_s"] < 1.5
+
+
+def test_a_step_that_does_not_divide_the_sampling_period_is_refused():
+    """``--step-s 0.003`` with the 10 ms default sampling sampled every 0.012012 s without a
+    word; now refused, naming a step that would do."""
+    with pytest.raises(ValueError, match=r"step_s \(0.003 s\) must divide output_step_s "
+                                         r"\(0.01 s\).*0.0025 s would"):
+        SolverSettings(step_s=0.003)

@@ -137,6 +137,9 @@ class ProfileContactKind(CompiledContacts):
             raise IncompatibleParameters("wheelset.profile: the profile contact runs on tracks "
                                          "without supports (track windows)")
         self.profile = ProfileContact(table, params)
+        #: the nearer end of the table's lateral shifts [m]: a wheelset beyond it stops the
+        #: run (:meth:`~vehicle_models.assembly.VehicleModel.lateral_limit`)
+        self.table_edge_m = min(abs(table.shifts[0]), abs(table.shifts[-1]))
         #: height of a wheelset centre above the rail tops, rigid and centred [m]
         self.rest_height = self.profile.rigid_height(0.0)
         self.profile_feeds: list[np.ndarray] = []  # float64, updated in place
