@@ -7,14 +7,12 @@ nonlinearities on) with
 - ``default``: the Exudyn model with its default settings, no solver option given: compiled
   contact functions (``contact_functions="compiled"``), symbolic element functions,
   Tait-Bryan wheelsets, the step and Newton tolerance chosen from the case
-  (``vehicle_models.solver_settings.case_step_policy``: 5 ms and 1e-3 for this smooth
+  (``vehicle_models.settings.step_policy.case_step_policy``: 5 ms and 1e-3 for this smooth
   curving case),
 - ``dynamic``: the same with the 2 ms step (Newton tolerance 1e-4) the policy gives the
   dynamic cases,
 - ``python``: every user function in plain Python (``contact_functions="python"``,
   ``element_functions="python"``, the reference formulation),
-- ``symbolic``: symbolic (C++) contact functions (``contact_functions="symbolic"``; not run
-  by default, see :data:`DEFAULT_VARIANTS`),
 - ``curving``: the ``solver`` settings of the ``curving`` study (its YAML gives none, so
   its cases take the step policy: at this speed the same 5 ms and 1e-3 as ``default``),
 - ``reference``: 1 ms step, Newton tolerance 1e-6, the reference of the accuracy table,
@@ -32,7 +30,7 @@ assembling the Exudyn system; in a fresh process this includes importing numba, 
 with post-processing, the Newton iterations per step, the CPU ratios, each Exudyn variant's
 largest difference to the default one and the accuracy table: ``default``, ``dynamic`` and
 ``curving`` against ``reference``, the steady curving means over the circular curve
-(``studies.metrics.steady_curve_mask``) of the leading wheelset's flange force, Y, Q,
+(``studies.evaluation.metrics.steady_curve_mask``) of the leading wheelset's flange force, Y, Q,
 lateral displacement and yaw within 0.1 %, the peak flange force and Y/Q within 1 %
 (issue 15), and each target of issue 15 (:data:`TARGETS`) as met or missed. Wall times on a
 shared machine are inflated by the other processes (on this project's 2-core host by up to 2x
@@ -68,7 +66,6 @@ EXUDYN = {
     "dynamic": ("Exudyn, the dynamic cases' default (2 ms)", {"step_s": 2.0e-3}),
     "python": ("Exudyn, all user functions in Python",
                {"contact_functions": "python", "element_functions": "python"}),
-    "symbolic": ("Exudyn, symbolic (C++) contact functions", {"contact_functions": "symbolic"}),
     "curving": ("Exudyn, default, the curving study's settings", None),
     "reference": ("Exudyn, reference run (1 ms, Newton 1e-6)",
                   {"step_s": 1.0e-3, "newton_relative_tolerance": 1.0e-6}),
@@ -81,15 +78,13 @@ PROFILE_CASE = ("manchester_vehicle1", "curve_R600_h150_1435", 120.0)
 ACCURACY_VARIANTS = ("default", "dynamic", "curving")
 STEADY_TOLERANCE, PEAK_TOLERANCE = 1.0e-3, 1.0e-2
 #: Steady curving values of the accuracy table: means over the steady part of the circular
-#: curve (``studies.metrics.steady_curve_mask``) of the leading wheelset's columns.
+#: curve (``studies.evaluation.metrics.steady_curve_mask``) of the leading wheelset's columns.
 STEADY = ("ws1.right.flange", "ws1.right.Y", "ws1.right.Q", "ws1.y", "ws1.yaw")
 #: Peaks of the accuracy table (summary keys).
 PEAKS = ("max_flange_force_N", "max_Y_over_Q")
 VARIANTS = {**{k: v[0] for k, v in EXUDYN.items()}, "lagrange": "Lagrange model (scipy Radau)"}
-#: Variants run without ``--variants``: the symbolic contact functions are left out (since the
-#: contact point's lead they take minutes per simulated second; run them with
-#: ``--variants default,symbolic --duration-s 2``).
-DEFAULT_VARIANTS = tuple(v for v in VARIANTS if v != "symbolic")
+#: Variants run without ``--variants``: all of them.
+DEFAULT_VARIANTS = tuple(VARIANTS)
 
 
 #: Targets of issue 15: largest solve wall time per simulated second, per variant.
@@ -159,7 +154,7 @@ def run_variant(variant: str, duration: float, speed_kmh: float, series: str | N
                               **options)
     s = result.summary
     import numpy as np
-    from studies.metrics import steady_curve_mask
+    from studies.evaluation.metrics import steady_curve_mask
 
     if series and variant != "profile":
         np.savez(series, **{k: result[k] for k in COMPARED})
@@ -212,7 +207,7 @@ def main() -> None:
     parser.add_argument("--only", choices=sorted(VARIANTS), default=None,
                         help="run one variant in this process and print it as JSON")
     parser.add_argument("--variants", default=",".join(DEFAULT_VARIANTS),
-                        help="comma-separated variants to run (default: all but symbolic)")
+                        help="comma-separated variants to run (default: all)")
     parser.add_argument("--options", default=None,
                         help="JSON solver options replacing the variant's (with --only)")
     parser.add_argument("--series", default=None, help=argparse.SUPPRESS)

@@ -3,7 +3,7 @@ cases of issue 15 (not a test).
 
 Each check runs its case twice, one run at a time in this process: with the default settings
 (no step or Newton option: :func:`studies.simulate` picks them from the case,
-``vehicle_models.solver_settings.case_step_policy``; the policy each run took is printed)
+``vehicle_models.settings.step_policy.case_step_policy``; the policy each run took is printed)
 and with the reference settings (``step_s=1e-3, newton_relative_tolerance=1e-6``); both
 are given the sampling period named below (the policy takes it into account). Before
 the timed runs a 0.02 s run of each case loads or compiles its machine code
@@ -143,7 +143,7 @@ def check_hunting(quick: bool) -> dict:
     from studies.catalogue.critical_speed import _nonlinear_search, exudyn_min_damping
     from studies.parameters import load_track, load_vehicle
     from studies.registry import load_study_config
-    from vehicle_models.stability import first_instability
+    from vehicle_models.linear.stability import first_instability
 
     cfg = copy.deepcopy(load_study_config("critical_speed"))
     cfg["speed_tolerance_kmh"] = HUNTING_TOLERANCE_KMH
@@ -310,9 +310,9 @@ def _profile_values(result) -> dict:
     sliding means of the flange force and Y/Q of a profile run."""
     from reference_case import STEADY
 
-    from studies.criteria import sliding_mean
+    from studies.evaluation.criteria import sliding_mean
     from studies.evaluation import resample_over_distance
-    from studies.metrics import steady_curve_mask
+    from studies.evaluation.metrics import steady_curve_mask
 
     mask = steady_curve_mask(result.timeseries)
     flange = {k: result[k] for k in result.timeseries if k.endswith(".flange")}
@@ -352,7 +352,7 @@ def check_profile(quick: bool, *, options: list[dict] | None = None,
     if quick:
         settings = dict(list(settings.items())[:3])
     from studies.simulation import resolve_case
-    from vehicle_models.solver_settings import case_step_policy
+    from vehicle_models.settings.step_policy import case_step_policy
 
     # the default run sampled at a multiple of the step its policy takes at the default
     # sampling period (which the sampling chosen here then keeps)

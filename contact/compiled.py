@@ -427,7 +427,7 @@ def compile_law(law, argument_names: tuple[str, ...], *, returns_list: bool = Fa
     caches it accordingly. ``optimise`` (default): the source passes through
     :func:`optimise_source` (same floats, fewer statements); False keeps the trace as
     recorded; a callable replaces :func:`optimise_source` (e.g. one that remembers its
-    results, ``vehicle_models.native_code.cached_optimise``).
+    results, ``vehicle_models.machine_code.native_code.cached_optimise``).
     """
     tracer = _Tracer()
     _ACTIVE.append(tracer)

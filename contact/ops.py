@@ -5,8 +5,9 @@ their non-arithmetic operations (square root, arc tangent, exponential, minimum,
 absolute value, a branch on a value, small fixed-size vectors) from an ``ops`` argument.
 :data:`FLOAT` (the default everywhere) is plain :mod:`math` on floats, with lazy branches, so
 the Python path evaluates only the branch it needs. A second backend with the same attribute
-names may record the same code as an expression (``vehicle_models.symbolic_contact`` records
-it with Exudyn's symbolic module); ``contact`` itself imports no such package.
+names may record the same code as an expression (``vehicle_models.machine_code.
+symbolic_functions`` records the element functions with Exudyn's symbolic module); ``contact``
+itself imports no such package.
 
 Vectors are tuples for :data:`FLOAT`. A recording backend may represent them as vector
 expressions (and accept tuples as operands), which is why the laws scale, add and multiply

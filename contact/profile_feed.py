@@ -9,7 +9,7 @@ both wheels of several wheelsets at once.
 
 The functions use only float arithmetic, :mod:`math`, indexing and loops: the same source runs
 in Python on lists (:meth:`ProfileContact.wheel_feed`, the post-processing) and compiled to
-machine code on numpy copies (``vehicle_models.native_code.native_module``, the PreStep feed of
+machine code on numpy copies (``vehicle_models.machine_code.native_code.native_module``, the PreStep feed of
 a simulation, every wheelset in every step), with the same floats.
 """
 

@@ -1,7 +1,7 @@
 """A traced float function of :mod:`contact.compiled` evaluated on whole arrays of inputs.
 
 The post-processing of a run evaluates a contact law with its details at every sample
-(``vehicle_models.recording``): thousands of rows of the same straight-line float function.
+(``vehicle_models.run.recording``): thousands of rows of the same straight-line float function.
 Called row by row in Python that costs 50-90 us a row; compiled to machine code it costs a
 compile of several seconds per parameter set. Here the traced source is rewritten once into
 the same statements on numpy arrays, one array element per row, and run over blocks of

@@ -42,7 +42,7 @@ from studies.parameters import (ParameterError, _expect, load_track, load_vehicl
 from studies.schema import TRACK_SCHEMA, VEHICLE_SCHEMA
 from studies.profile_files import load_profile, profile_conventions
 from studies.results import json_text, table_csv, write_atomic
-from vehicle_models.native_code import cache_root
+from vehicle_models.machine_code.native_code import cache_root
 
 __all__ = ["CSV_COLUMNS", "AMPLITUDES_M", "pair_for", "pair_warnings", "geometry_warnings",
            "table_for", "write_contact_geometry", "contact_geometry"]

@@ -12,6 +12,9 @@ naming the design file and the dotted key, as the parameter loader does.
 
 The validated design is returned unchanged (no defaults filled in, no numbers converted): a
 valid design runs exactly as before.
+
+Longer than the project's 500-line guide for the reason :mod:`studies.schema` is: most of it is
+the table of every study's keys, one declaration each, beside the one validator that reads it.
 """
 
 from __future__ import annotations
@@ -424,7 +427,7 @@ class _Design:
             raise AssertionError(f"unknown design field kind {kind!r} at {key}")
 
     def solver(self, value: Any, key: str) -> None:
-        from vehicle_models.solver_settings import SolverSettings
+        from vehicle_models.settings.solver import SolverSettings
 
         if not isinstance(value, Mapping):
             raise self.bad(key, Field("solver"), value)

@@ -56,7 +56,7 @@ def study_solver_options(config: dict, name: str) -> dict:
     ParameterError
         An unknown field (with a suggestion) or a value the settings reject.
     """
-    from vehicle_models.solver_settings import SolverSettings
+    from vehicle_models.settings.solver import SolverSettings
 
     options = config.get("solver") or {}
     if not isinstance(options, dict):

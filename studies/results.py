@@ -187,7 +187,7 @@ class SimulationResult:
     Attributes
     ----------
     timeseries : dict of str to numpy.ndarray
-        Columns as documented in :mod:`vehicle_models.recording` (SI units).
+        Columns as documented in :mod:`vehicle_models.run.recording` (SI units).
     summary : dict
         Status, indicators and the resolved parameters (see README).
     """

@@ -6,6 +6,10 @@ This module is the single source of truth for the names and units of the YAML pa
 
 All values are SI: lengths [m], masses [kg], forces [N], stiffness [N/m] or [N m/rad],
 damping [N s/m] or [N m s/rad], angles [rad].
+
+The module is longer than the project's 500-line guide because it is a table: one declaration
+per key of the vehicle and track sets, each with its unit, range and meaning, and the rules
+across keys. Split across files, one key's declaration would be harder to find, not easier.
 """
 
 from __future__ import annotations

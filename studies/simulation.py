@@ -11,17 +11,18 @@ from typing import Any
 
 from studies.contact_geometry import (MODEL_TOLERANCE_M, MODEL_ZONE_ANGLE_RAD, geometry_warnings,
                                       table_for)
-from studies.criteria import derailment_check
 from studies.evaluation import evaluate_run
-from studies.metrics import summary_indicators, wear_indicators, wheelset_acceleration_indicators
+from studies.evaluation.criteria import derailment_check
+from studies.evaluation.metrics import (summary_indicators, wear_indicators,
+                                        wheelset_acceleration_indicators)
 from studies.parameters import (ParameterError, check_run_options, load_track, load_vehicle,
                                 parse_overrides)
 from studies.results import SimulationResult
 from vehicle_models import SolverSettings, VehicleModel, timeseries
-from vehicle_models.compiled_contact import contact_code
-from vehicle_models.initial_state import INITIAL_STATES, settled_state, starts_off_straight
-from vehicle_models.solver_settings import case_step_policy
-from vehicle_models.wheel_rail import creep_ellipse_ratio, flange_ellipse
+from vehicle_models.machine_code.compiled_contact import contact_code
+from vehicle_models.run.initial_state import INITIAL_STATES, settled_state, starts_off_straight
+from vehicle_models.settings.step_policy import case_step_policy
+from vehicle_models.vehicle.wheel_rail import creep_ellipse_ratio, flange_ellipse
 
 KMH = 1.0 / 3.6
 """One km/h in m/s."""
@@ -65,7 +66,7 @@ def resolve_case(vehicle: str | os.PathLike | Mapping, track: str | os.PathLike 
 def wear_ellipse_ratios(vehicle: Mapping, track: Mapping, *,
                         static_wheel_load: float) -> tuple[float, float]:
     """Semi-axis ratios a/b [-] of the tread and the flange contact ellipse, for the width of
-    the worn band (:func:`studies.metrics.wear_indicators`)."""
+    the worn band (:func:`studies.evaluation.metrics.wear_indicators`)."""
     tread = creep_ellipse_ratio(vehicle, track, static_wheel_load=static_wheel_load)
     a, b = flange_ellipse(vehicle, track, static_wheel_load=static_wheel_load)
     return tread, a / b
@@ -74,7 +75,7 @@ def wear_ellipse_ratios(vehicle: Mapping, track: Mapping, *,
 def _step_policy(veh: dict, trk: dict, speed_kmh: float, initial_lateral_m: float,
                  initial_station_m: float, initial_state: str, solver_options: dict) -> dict:
     """The run's step and Newton tolerance: the caller's, or chosen from the case
-    (:func:`vehicle_models.solver_settings.case_step_policy`) when neither is given."""
+    (:func:`vehicle_models.settings.step_policy.case_step_policy`) when neither is given."""
     if any(k in solver_options for k in ("step_s", "newton_relative_tolerance",
                                          "coarse_step_s")):
         defaults = SolverSettings()
@@ -135,7 +136,7 @@ def simulate(vehicle: str | os.PathLike | Mapping, track: str | os.PathLike | Ma
     initial_state : {"equilibrium", "centred"}
         ``equilibrium`` (default): a run whose vehicle stands on curved or canted track at
         t = 0 starts from its quasi-static state there, reached by a settling run over an
-        approach track (:func:`vehicle_models.initial_state.settled_state`); on straight
+        approach track (:func:`vehicle_models.run.initial_state.settled_state`); on straight
         track it is the centred start. ``centred``: every body centred on the track at its
         station, moving at the running speed (far from equilibrium in a curve: the leading
         wheelset hits its flange in the first 0.04 s). ``summary["initial_state"]`` says
@@ -146,12 +147,12 @@ def simulate(vehicle: str | os.PathLike | Mapping, track: str | os.PathLike | Ma
         Parameter overrides, ``["vehicle.wheelset.conicity=0.1"]``.
     acceleration_settle_s : float
         Start-up time [s] left out of the wheelset acceleration indicators
-        (:func:`studies.metrics.wheelset_acceleration_indicators`).
+        (:func:`studies.evaluation.metrics.wheelset_acceleration_indicators`).
     **solver_options
         Fields of :class:`vehicle_models.SolverSettings` (``step_s``, ``output_step_s``,
         ``spectral_radius``, ``progress``, ...). Given none of ``step_s``,
         ``newton_relative_tolerance`` and ``coarse_step_s``, they are chosen from the case
-        (:func:`vehicle_models.solver_settings.case_step_policy`: 5 ms and 1e-3 for a smooth
+        (:func:`vehicle_models.settings.step_policy.case_step_policy`: 5 ms and 1e-3 for a smooth
         quasi-static case, 1.25 ms and 1e-3 with the profile contact, 2.5 ms away from the
         alignment's kinks (1e-4 and 1.25 ms throughout with anything else dynamic), 1 ms and
         1e-4 over rail-joint dips, 2 ms and 1e-4 otherwise); ``summary["step_policy"]``
@@ -159,7 +160,7 @@ def simulate(vehicle: str | os.PathLike | Mapping, track: str | os.PathLike | Ma
         ``quasi_static``, ``dynamic`` or ``given``, the ``reason`` of a dynamic one and, with a
         coarse step, ``coarse_step_s``; with a coarse step or an end off the sampling grid
         the ``schedule``: ``[start, end, step]`` [s] of each stretch,
-        :func:`vehicle_models.solver_settings.step_schedule` and ``run_to_end``).
+        :func:`vehicle_models.settings.step_schedule.step_schedule` and ``run_to_end``).
 
     Returns
     -------
@@ -249,7 +250,14 @@ def simulate(vehicle: str | os.PathLike | Mapping, track: str | os.PathLike | Ma
         "pre_step_code": model.pre_step_code,
         "parameters": {"vehicle": veh, "track": trk, "solver": solver.as_dict()},
     }
-    summary["warnings"] = service_warnings  # geometry outside service limits
+    if model.reduced_step_at is not None:  # a complete record, not equidistant after it
+        service_warnings = [*service_warnings, (
+            f"Exudyn reduced the time step near {model.reduced_step_at:.6g} s (Newton's method "
+            f"did not converge at {solver.step_s:g} s): later samples lie off the "
+            f"{solver.output_step_s:g} s sampling grid by up to a step; a smaller step_s keeps "
+            f"them on it")]
+    summary["reduced_step_at_s"] = model.reduced_step_at
+    summary["warnings"] = service_warnings  # geometry outside service limits, reduced steps
     summary.update(summary_indicators(table, static_wheel_load=model.layout.static_wheel_load))
     summary.update(wheelset_acceleration_indicators(table, settle_s=acceleration_settle_s))
     contact = trk["contact"]

@@ -12,7 +12,7 @@ from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from studies.criteria import find_speed_limit
+from studies.evaluation.criteria import find_speed_limit
 from studies.parameters import load_track
 from studies.registry import study_solver_options
 from studies.sweep import Case, run_cases

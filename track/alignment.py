@@ -51,6 +51,15 @@ interpolation using the exact tangents. The position error is far below 1e-6 m (
 for the usual radii). The scalar methods use :mod:`math` and plain lists only and find the
 segment in O(1) through a uniform lookup table, since they are called from simulation user
 functions; :meth:`Alignment.sample` is the vectorised counterpart.
+
+Parts
+-----
+:class:`Alignment` is the face; its parts are pure functions in their own modules:
+:mod:`track.alignment_segments` (checking the segment list, the transition ramps, the
+segment laws of curvature, cant and heading, the summaries), :mod:`track.alignment_grid` (the
+centreline grid and the segment lookup table), :mod:`track.alignment_tables` (the scalar
+path's tables: segment lookup, centreline point, track frame and its rates, projection of a
+point, also for machine code) and :mod:`track.alignment_sample` (the vectorised path).
 """
 
 from __future__ import annotations
@@ -61,34 +70,16 @@ from typing import Any
 
 import numpy as np
 
-from track import alignment_tables
+from track import alignment_grid, alignment_sample, alignment_segments, alignment_tables
+from track.alignment_segments import STRAIGHT_RADIUS
 
 __all__ = ["Alignment", "STRAIGHT_RADIUS"]
 
-#: Radius [m] from which a ``curve`` segment counts as straight (seed paper 000).
-STRAIGHT_RADIUS = 10_000.0
-
-# 5-point Gauss-Legendre rule on [0, 1]
-_GL_X, _GL_W = np.polynomial.legendre.leggauss(5)
-_GL_X = 0.5 * (_GL_X + 1.0)
-_GL_W = 0.5 * _GL_W
-
-_SEGMENT_KEYS = {
-    "straight": ({"type", "length"}, set()),
-    "transition": ({"type", "length"}, set()),
-    "curve": ({"type", "length", "radius", "direction"}, {"cant"}),
-}
-
-
-def _number(seg: Mapping[str, Any], key: str, index: int, *, positive: bool = False) -> float:
-    try:
-        value = float(seg[key])
-    except (TypeError, ValueError):
-        raise ValueError(f"segment {index}: {key!r} must be a number, got {seg[key]!r}") from None
-    if not math.isfinite(value) or (positive and value <= 0.0):
-        cond = "a positive finite number" if positive else "a finite number"
-        raise ValueError(f"segment {index}: {key!r} must be {cond}, got {value!r}")
-    return value
+# the names this module held before its parts moved out (kept importable from here)
+_GL_X, _GL_W = alignment_grid.GL_X, alignment_grid.GL_W
+_SEGMENT_KEYS = alignment_segments.SEGMENT_KEYS
+_number = alignment_segments.number
+_kahan_cumsum = alignment_grid.kahan_cumsum
 
 
 class Alignment:
@@ -150,33 +141,7 @@ class Alignment:
 
         # curvature and cant at the start/end of every segment; transitions are resolved as
         # linear ramps between the neighbouring non-transition values
-        k0 = [0.0] * n
-        k1 = [0.0] * n
-        c0 = [0.0] * n
-        c1 = [0.0] * n
-        i = 0
-        while i < n:
-            if types[i] != "transition":
-                k0[i] = k1[i] = k_ends[i]
-                c0[i] = c1[i] = c_ends[i]
-                i += 1
-                continue
-            j = i
-            while j < n and types[j] == "transition":
-                j += 1
-            ka = k_ends[i - 1] if i > 0 else 0.0
-            ca = c_ends[i - 1] if i > 0 else 0.0
-            kb = k_ends[j] if j < n else 0.0
-            cb = c_ends[j] if j < n else 0.0
-            total = sum(lengths[i:j])
-            acc = 0.0
-            for m in range(i, j):
-                fa = acc / total
-                acc += lengths[m]
-                fb = 1.0 if m == j - 1 else acc / total
-                k0[m], k1[m] = ka + (kb - ka) * fa, ka + (kb - ka) * fb
-                c0[m], c1[m] = ca + (cb - ca) * fa, ca + (cb - ca) * fb
-            i = j
+        k0, k1, c0, c1 = alignment_segments.resolve_ramps(types, lengths, k_ends, c_ends)
         self._k_start = k0
         self._k_end = k1
         self._c_start = c0
@@ -189,48 +154,11 @@ class Alignment:
         else:
             lengths_int = lengths
         nseg = len(lengths_int)
-
-        s0 = []
-        acc = 0.0
-        for L in lengths_int:
-            s0.append(acc)
-            acc += L
-        s1 = s0[1:] + [acc]
-        dk = [(k1[m] - k0[m]) / lengths_int[m] for m in range(nseg)]
-        dc = [(c1[m] - c0[m]) / lengths_int[m] for m in range(nseg)]
-        h0 = [0.0] * nseg
-        for m in range(1, nseg):
-            L = lengths_int[m - 1]
-            h0[m] = h0[m - 1] + k0[m - 1] * L + 0.5 * dk[m - 1] * L * L
+        s0, s1, dk, dc, h0 = alignment_segments.laws(lengths_int, k0, k1, c0, c1)
 
         # position grid: per segment uniform, nodes on every joint
-        node_off, cells, steps, inv_steps = [], [], [], []
-        xs, ys, cs, ss = [], [], [], []
-        x_start, y_start = 0.0, 0.0
-        for m in range(nseg):
-            L = lengths_int[m]
-            nc = max(1, int(math.ceil(L / grid_step - 1e-9)))
-            h = L / nc
-            u = np.arange(nc + 1) * h
-            u[-1] = L
-            hd = h0[m] + k0[m] * u + 0.5 * dk[m] * u * u
-            # Gauss-Legendre increments per cell
-            up = u[:-1, None] + _GL_X[None, :] * (u[1:] - u[:-1])[:, None]
-            hp = h0[m] + k0[m] * up + 0.5 * dk[m] * up * up
-            width = (u[1:] - u[:-1])
-            dx = width * (np.cos(hp) @ _GL_W)
-            dy = width * (np.sin(hp) @ _GL_W)
-            px = _kahan_cumsum(x_start, dx)
-            py = _kahan_cumsum(y_start, dy)
-            node_off.append(len(xs))
-            cells.append(nc)
-            steps.append(h)
-            inv_steps.append(1.0 / h)
-            xs.extend(px)
-            ys.extend(py)
-            cs.extend(np.cos(hd).tolist())
-            ss.extend(np.sin(hd).tolist())
-            x_start, y_start = px[-1], py[-1]
+        (node_off, cells, steps, inv_steps, xs, ys, cs, ss, x_start,
+         y_start) = alignment_grid.position_grid(lengths_int, h0, k0, dk, grid_step)
 
         self._nseg = nseg
         self._last = nseg - 1
@@ -261,14 +189,7 @@ class Alignment:
         self._end_sin = math.sin(self._end_heading)
 
         # uniform lookup table: segment containing s = j * lut_step
-        total_int = s1[-1]
-        lut_step = grid_step
-        nlut = int(total_int / lut_step) + 2
-        lut_s = np.arange(nlut) * lut_step
-        lut = np.searchsorted(np.asarray(s1), lut_s, side="right")
-        self._lut = np.minimum(lut, nseg - 1).tolist()
-        self._inv_lut = 1.0 / lut_step
-        self._lut_max = nlut - 1
+        self._lut, self._inv_lut, self._lut_max = alignment_grid.segment_lookup(s1, grid_step)
         # the scalar methods' tables (track.alignment_tables; lists: fast to index in Python)
         self._tables = alignment_tables.tables(
             self._lut, self._inv_lut, s0, s1, k0, dk, c0, dc, h0, node_off, cells, steps,
@@ -276,70 +197,18 @@ class Alignment:
             self._end_sin, self._inv_2s)
         self._array_tables = None
 
-        # arrays for the vectorised path
-        self._a_s0 = np.asarray(s0)
-        self._a_s1 = np.asarray(s1)
-        self._a_k0 = np.asarray(k0)
-        self._a_dk = np.asarray(dk)
-        self._a_c0 = np.asarray(c0)
-        self._a_dc = np.asarray(dc)
-        self._a_h0 = np.asarray(h0)
-        self._a_off = np.asarray(node_off)
-        self._a_cells = np.asarray(cells)
-        self._a_step = np.asarray(steps)
-        self._a_nx = np.asarray(xs)
-        self._a_ny = np.asarray(ys)
-        self._a_nc = np.asarray(cs)
-        self._a_ns = np.asarray(ss)
+        # arrays for the vectorised path (track.alignment_sample)
+        self._arrays = alignment_sample.arrays(
+            s0, s1, k0, dk, c0, dc, h0, node_off, cells, steps, xs, ys, cs, ss,
+            end_s=self._end_s, end_heading=self._end_heading, end_x=self._end_x,
+            end_y=self._end_y, end_cos=self._end_cos, end_sin=self._end_sin,
+            inv_2s=self._inv_2s)
 
     # ------------------------------------------------------------------ construction helpers
     @staticmethod
     def _parse(segments, two_s):
-        if isinstance(segments, (str, bytes, Mapping)):
-            raise ValueError("segments must be a list of segment mappings")
-        types, lengths, k_ends, c_ends = [], [], [], []
-        for index, seg in enumerate(segments):
-            if not isinstance(seg, Mapping):
-                raise ValueError(f"segment {index} must be a mapping, got {seg!r}")
-            kind = seg.get("type")
-            if kind not in _SEGMENT_KEYS:
-                raise ValueError(
-                    f"segment {index}: unknown segment type {kind!r} "
-                    f"(expected one of {sorted(_SEGMENT_KEYS)})"
-                )
-            required, optional = _SEGMENT_KEYS[kind]
-            missing = required - set(seg)
-            if missing:
-                raise ValueError(f"segment {index} ({kind}): missing key(s) {sorted(missing)}")
-            extra = set(seg) - required - optional
-            if extra:
-                raise ValueError(f"segment {index} ({kind}): unexpected key(s) {sorted(extra)}")
-            length = _number(seg, "length", index, positive=True)
-            k = 0.0
-            c = 0.0
-            if kind == "curve":
-                radius = _number(seg, "radius", index, positive=True)
-                direction = seg["direction"]
-                if direction not in ("left", "right"):
-                    raise ValueError(
-                        f"segment {index}: direction must be 'left' or 'right', got {direction!r}"
-                    )
-                h = _number(seg, "cant", index) if "cant" in seg else 0.0
-                if h < 0.0:
-                    raise ValueError(f"segment {index}: cant must be >= 0, got {h!r}")
-                if h >= two_s:
-                    raise ValueError(
-                        f"segment {index}: cant {h} m is not smaller than the rail centre "
-                        f"distance {two_s} m"
-                    )
-                sign = 1.0 if direction == "left" else -1.0
-                k = 0.0 if radius >= STRAIGHT_RADIUS else sign / radius
-                c = sign * h
-            types.append(kind)
-            lengths.append(length)
-            k_ends.append(k)
-            c_ends.append(c)
-        return types, lengths, k_ends, c_ends
+        """Checked segment list (:func:`track.alignment_segments.parse`)."""
+        return alignment_segments.parse(segments, two_s)
 
     # ------------------------------------------------------------------ scalar fast path
     def _seg(self, s: float) -> int:
@@ -489,39 +358,16 @@ class Alignment:
         """Smallest and largest heading [rad] over the defined track ``0 <= s <= length``."""
         if not self._types:
             return (0.0, 0.0)
-        values = [0.0, self._end_heading]
-        for i in range(self._nseg):
-            L = self._s1[i] - self._s0[i]
-            k0, dk, h0 = self._k0[i], self._dk[i], self._h0[i]
-            values.append(h0)
-            values.append(h0 + k0 * L + 0.5 * dk * L * L)
-            if dk != 0.0:
-                u = -k0 / dk
-                if 0.0 < u < L:
-                    values.append(h0 + k0 * u + 0.5 * dk * u * u)
-        return (min(values), max(values))
+        return alignment_segments.heading_range(self._s0, self._s1, self._k0, self._dk,
+                                                self._h0, self._end_heading)
 
     def segments_table(self) -> list[dict[str, Any]]:
         """One dict per segment with keys ``type``, ``start``, ``end`` [m],
         ``curvature_start``, ``curvature_end`` [1/m], ``cant_start``, ``cant_end`` [m]
         (signed as :meth:`cant`) and ``heading_start``, ``heading_end`` [rad]."""
-        table = []
-        for i, kind in enumerate(self._types):
-            L = self._s1[i] - self._s0[i]
-            table.append(
-                {
-                    "type": kind,
-                    "start": self._s0[i],
-                    "end": self._s1[i],
-                    "curvature_start": self._k_start[i],
-                    "curvature_end": self._k_end[i],
-                    "cant_start": self._c_start[i],
-                    "cant_end": self._c_end[i],
-                    "heading_start": self._h0[i],
-                    "heading_end": self._h0[i] + self._k0[i] * L + 0.5 * self._dk[i] * L * L,
-                }
-            )
-        return table
+        return alignment_segments.segments_table(
+            self._types, self._s0, self._s1, self._k_start, self._k_end, self._c_start,
+            self._c_end, self._k0, self._dk, self._h0)
 
     # ------------------------------------------------------------------ vectorised path
     def sample(self, s: float | np.ndarray) -> dict[str, np.ndarray]:
@@ -539,52 +385,7 @@ class Alignment:
             ``heading`` [rad], ``curvature`` [1/m], ``cant`` [m] and ``track_roll`` [rad],
             equal to the scalar methods.
         """
-        s = np.asarray(s, dtype=float)
-        flat = s.ravel()
-        before = flat < 0.0
-        after = flat > self._end_s
-        inside = ~(before | after)
-        i = np.searchsorted(self._a_s1, flat, side="right")
-        i = np.minimum(i, self._nseg - 1)
-        u = flat - self._a_s0[i]
-        k0 = self._a_k0[i]
-        dk = self._a_dk[i]
-        heading = self._a_h0[i] + u * (k0 + 0.5 * dk * u)
-        curvature = k0 + dk * u
-        cant = self._a_c0[i] + self._a_dc[i] * u
-        # Hermite interpolation
-        h = self._a_step[i]
-        t = u / h
-        m = np.clip(np.floor(t), 0, self._a_cells[i] - 1)
-        t = np.where(inside, t - m, 0.0)
-        k = np.where(inside, self._a_off[i] + m.astype(int), 0)
-        t2 = t * t
-        t3 = t2 * t
-        h01 = 3.0 * t2 - 2.0 * t3
-        h00 = 1.0 - h01
-        h10 = h * (t3 - 2.0 * t2 + t)
-        h11 = h * (t3 - t2)
-        nx, ny, nc, ns = self._a_nx, self._a_ny, self._a_nc, self._a_ns
-        x = h00 * nx[k] + h01 * nx[k + 1] + h10 * nc[k] + h11 * nc[k + 1]
-        y = h00 * ny[k] + h01 * ny[k + 1] + h10 * ns[k] + h11 * ns[k + 1]
-        # straight extensions
-        d = flat - self._end_s
-        heading = np.where(before, 0.0, np.where(after, self._end_heading, heading))
-        curvature = np.where(inside, curvature, 0.0)
-        cant = np.where(inside, cant, 0.0)
-        x = np.where(before, flat, np.where(after, self._end_x + d * self._end_cos, x))
-        y = np.where(before, 0.0, np.where(after, self._end_y + d * self._end_sin, y))
-        roll = -np.arcsin(cant * self._inv_2s)
-        shape = s.shape
-        return {
-            "s": flat.reshape(shape).copy(),
-            "x": x.reshape(shape),
-            "y": y.reshape(shape),
-            "heading": heading.reshape(shape),
-            "curvature": curvature.reshape(shape),
-            "cant": cant.reshape(shape),
-            "track_roll": roll.reshape(shape),
-        }
+        return alignment_sample.sample(self._arrays, s)
 
     def __repr__(self) -> str:
         return (
@@ -592,16 +393,3 @@ class Alignment:
             f"rail_centre_distance={self.rail_centre_distance:g} m)"
         )
 
-
-def _kahan_cumsum(start: float, increments: np.ndarray) -> list[float]:
-    """``[start, start + d0, start + d0 + d1, ...]`` with compensated summation."""
-    out = [start]
-    total = start
-    comp = 0.0
-    for d in increments.tolist():
-        yv = d - comp
-        tv = total + yv
-        comp = (tv - total) - yv
-        total = tv
-        out.append(total)
-    return out

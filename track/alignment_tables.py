@@ -16,15 +16,15 @@ from that tuple:
 - :func:`project`: the station of the centreline point nearest to a horizontal point,
 - :func:`predicted_frames`: for several points with their velocities, the track frame at the
   station of each point predicted one time step ahead (the feed of a simulation's contact and
-  tangential forces, ``vehicle_models.compiled_contact``),
+  tangential forces, ``vehicle_models.machine_code.compiled_contact``),
 - :func:`path_stations` and :func:`frames_at`: the stations of the samples of a body's path,
   each projected from the last, and the frames there (a simulation's post-processing,
-  ``vehicle_models.recording``).
+  ``vehicle_models.run.recording``).
 
 They use only float arithmetic, :mod:`math`, indexing and loops, so the same source runs in
 two ways with the same floats: in Python on the lists of :func:`tables` (what
 :class:`~track.Alignment`'s scalar methods do) and compiled to machine code on numpy copies of
-them (``vehicle_models.native_code.native_kernel``, what a simulation's PreStep calls for all
+them (``vehicle_models.machine_code.native_code.native_kernel``, what a simulation's PreStep calls for all
 wheelsets in every time step).
 """
 

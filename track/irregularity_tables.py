@@ -3,8 +3,8 @@
 :class:`track.RailIrregularities` lays its items out in a tuple of tables (the index
 constants below) and evaluates them with these functions: in Python on lists (its ``at``,
 ``slopes`` and ``curvatures``) and compiled to machine code on numpy copies
-(``vehicle_models.native_code.native_module``: the PreStep feed of a simulation,
-:mod:`vehicle_models.pre_step_kernels`), with the same floats. The shapes are those of the
+(``vehicle_models.machine_code.native_code.native_module``: the PreStep feed of a simulation,
+:mod:`vehicle_models.machine_code.pre_step_kernels`), with the same floats. The shapes are those of the
 :mod:`track.irregularities` docstring: the one-cosine lateral kink, the periodic one-cosine
 dip and the sampled random irregularity, linearly interpolated.
 

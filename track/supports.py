@@ -55,7 +55,9 @@ from track.beam_foundation import deflection_shape
 from track.support_stiffness import support_stiffness
 
 __all__ = ["REDUCED_MASS_FACTOR", "StiffnessAlongTrack", "neighbour_flexibility",
-           "neighbour_springs", "reduced_mass", "reduced_mass_at_stiffness", "support_reaction"]
+           "neighbour_shares", "neighbour_springs", "rail_stiffness_along_track",
+           "reduced_mass", "reduced_mass_at_stiffness", "support_reaction",
+           "window_reduced_mass"]
 
 #: ``int (w/w0)^2 d(x/L)`` of the static deflection line of a Winkler beam [-] (see module).
 REDUCED_MASS_FACTOR = 1.5
@@ -287,3 +289,89 @@ class StiffnessAlongTrack:
             values = support_stiffness(stations, **self._kwargs)
             self._blocks[block] = values
         return float(values[index])
+
+
+def neighbour_shares(wheelset_x: Sequence[float], wheelsets_per_bogie: int, *,
+                     vertical_stiffness: float, vertical_length: float | None,
+                     lateral_stiffness: float, lateral_length: float | None
+                     ) -> tuple[np.ndarray, np.ndarray, list[tuple[int, int, float, float]],
+                                np.ndarray]:
+    """Support spring shares and couplings of the supports under the wheelsets of one bogie
+    (wheels on one beam, :func:`neighbour_springs`).
+
+    Parameters
+    ----------
+    wheelset_x : sequence of float
+        Longitudinal positions [m] of all wheelsets; wheelset ``i`` is on bogie
+        ``i // wheelsets_per_bogie``, and the wheelsets of one bogie interact.
+    vertical_stiffness, lateral_stiffness : float
+        Point stiffness ``k_p`` [N/m] of a vertical and a lateral support.
+    vertical_length, lateral_length : float or None
+        Characteristic lengths ``L`` [m] of the beam vertically and laterally; None: no
+        interaction in that direction.
+
+    Returns
+    -------
+    vertical, lateral : numpy.ndarray
+        Per wheelset its support spring over ``k_p`` [-] (1 without interaction).
+    couplings : list of (int, int, float, float)
+        Per pair ``a < b`` of one bogie the coupling springs [N/m], vertical and lateral.
+    static : numpy.ndarray
+        Per wheelset the static sink per unit wheel load times ``k_p``: ``sum_j F_ij k_p``
+        [-] (1 without vertical interaction).
+    """
+    n = len(wheelset_x)
+    vertical, lateral, static = np.ones(n), np.ones(n), np.ones(n)
+    couplings = []
+    groups: dict[int, list[int]] = {}
+    for i in range(n):
+        groups.setdefault(i // wheelsets_per_bogie, []).append(i)
+    x = wheelset_x
+    for members in groups.values():
+        pos = [x[i] for i in members]
+        kv = ky = None
+        if vertical_length is not None:
+            support, kv = neighbour_springs(pos, point_stiffness=vertical_stiffness,
+                                            characteristic_length_m=vertical_length)
+            vertical[members] = support / vertical_stiffness
+            # static sink per unit wheel load, times k_p: w_i = sum_j F_ij Q
+            static[members] = neighbour_flexibility(
+                pos, point_stiffness=vertical_stiffness,
+                characteristic_length_m=vertical_length).sum(axis=1) \
+                * vertical_stiffness
+        if lateral_length is not None:
+            support, ky = neighbour_springs(pos, point_stiffness=lateral_stiffness,
+                                            characteristic_length_m=lateral_length)
+            lateral[members] = support / lateral_stiffness
+        for a in range(len(members)):
+            for b in range(a + 1, len(members)):
+                couplings.append((members[a], members[b],
+                                  0.0 if kv is None else float(kv[a, b]),
+                                  0.0 if ky is None else float(ky[a, b])))
+    return vertical, lateral, couplings, static
+
+
+def window_reduced_mass(left_stiffness: float, right_stiffness: float, *,
+                        mass_per_length: float, bending_stiffness: float) -> float:
+    """Reduced mass of both rails under a wheelset [kg] for the support stiffnesses [N/m]
+    under its left and right wheel: twice :func:`reduced_mass_at_stiffness` at their mean."""
+    k = 0.5 * (left_stiffness + right_stiffness)
+    return 2.0 * reduced_mass_at_stiffness(k, mass_per_length=mass_per_length,
+                                           bending_stiffness=bending_stiffness)
+
+
+def rail_stiffness_along_track(base_stiffness: float, variation: dict
+                               ) -> tuple[StiffnessAlongTrack, StiffnessAlongTrack]:
+    """The support stiffness along the left and the right rail (seed 001 eq. 13): two
+    :class:`StiffnessAlongTrack` of ``base_stiffness`` [N/m] and the ``variation`` settings
+    (keys ``first_amplitude``, ``second_amplitude``, ``rail_length``, ``sleeper_spacing``,
+    ``variation`` and ``seed``: the left rail's bay random numbers, ``seed + 1`` the
+    right's)."""
+    var = variation
+    kwargs = dict(base_stiffness=base_stiffness,
+                  first_amplitude=var["first_amplitude"],
+                  second_amplitude=var["second_amplitude"],
+                  rail_length=var["rail_length"], sleeper_spacing=var["sleeper_spacing"],
+                  variation=var["variation"])
+    return (StiffnessAlongTrack(seed=var["seed"], **kwargs),
+            StiffnessAlongTrack(seed=var["seed"] + 1, **kwargs))

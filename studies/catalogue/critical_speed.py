@@ -24,8 +24,8 @@ from studies.plotting import plot_root_locus
 from studies.registry import load_study_config
 from studies.results import json_text, table_csv, write_atomic
 from studies.sweep import Case, run_cases
-from vehicle_models.linearization import exudyn_modes
-from vehicle_models.stability import first_instability, keeps_hunting, lowest_hunting_speed
+from vehicle_models.linear.linearization import exudyn_modes
+from vehicle_models.linear.stability import first_instability, keeps_hunting, lowest_hunting_speed
 
 KMH = 1.0 / 3.6
 

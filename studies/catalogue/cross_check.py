@@ -27,8 +27,8 @@ from studies.registry import load_study_config
 from studies.results import json_text, table_csv, write_atomic
 from studies.simulation import simulate
 from vehicle_models.lagrange import LagrangeModel
-from vehicle_models.linearization import exudyn_modes
-from vehicle_models.stability import first_instability
+from vehicle_models.linear.linearization import exudyn_modes
+from vehicle_models.linear.stability import first_instability
 
 KMH = 1.0 / 3.6
 

@@ -1,6 +1,6 @@
 # Study 'cross_check': the Exudyn multibody model against the hand-derived Lagrange model.
 name: cross_check
-source: issue 5; seed 000 eq. 1-11 (Lagrange model, vehicle_models/lagrange_derivation.md)
+source: issue 5; seed 000 eq. 1-11 (Lagrange model, vehicle_models/lagrange/lagrange_derivation.md)
 vehicle: uz_highspeed_2axle
 straight_track: straight
 speeds_kmh: [100, 150, 200]

@@ -3,7 +3,7 @@
 ``profile_cases`` in the design adds further vehicles on their own tracks and speeds (the
 standard-gauge ``manchester_vehicle1`` with S1002 wheels on UIC60 rails, the profile contact),
 each group with its own ``solver`` section if it has one (an empty one: the step policy of
-``vehicle_models.solver_settings.case_step_policy``).
+``vehicle_models.settings.step_policy.case_step_policy``).
 
 Per track and speed one run from the straight run-in into the circular curve; the steady values
 are means over the second half of the car body's stay on the curve. Outputs in the study folder:

@@ -13,13 +13,13 @@ profile_cases:
     speeds_kmh: [80, 100, 120]
     # the profile contact is not quasi-static at 5 ms (at 120 km/h the 5 ms step below moved
     # the steady flange force by 0.14 % and its peak by 2.9 % against a 1 ms / 1e-6 run): these
-    # cases take the step policy's (vehicle_models.solver_settings.case_step_policy)
+    # cases take the step policy's (vehicle_models.settings.step_policy.case_step_policy)
     solver: {}
 # each run ends when the car-body centre has covered this share of the first circular curve;
 # the steady values are means over the second half of its stay on the curve
 end_at_curve_share: 0.75
 # Numerical settings of every run (vehicle_models.SolverSettings fields, not physics): none,
-# so that each case takes the step policy (vehicle_models.solver_settings.case_step_policy):
+# so that each case takes the step policy (vehicle_models.settings.step_policy.case_step_policy):
 # for this smooth quasi-static curving a 10 ms step up to 60 km/h and 5 ms above, with
 # Newton's relative tolerance 1e-3. Measured against 1 ms / Newton 1e-6 runs (the policy's
 # docstring; tests/studies/catalogue/test_curving_settings.py, benchmarks/reference_case.py):

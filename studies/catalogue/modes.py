@@ -13,9 +13,9 @@ from studies.parameters import load_track, load_vehicle
 from studies.plotting import contact_sheet, plot_mode_shape
 from studies.registry import load_study_config
 from studies.results import json_text, table_csv, write_atomic
-from vehicle_models.linearization import damped_modes, linearized_system
-from vehicle_models.mode_labels import dominant_coordinate
-from vehicle_models.mode_shapes import mode_shape_triangles
+from vehicle_models.linear.linearization import damped_modes, linearized_system
+from vehicle_models.linear.mode_labels import dominant_coordinate
+from vehicle_models.linear.mode_shapes import mode_shape_triangles
 
 KMH = 1.0 / 3.6
 #: Largest body-point displacement of a drawn mode shape [m] (the exaggeration).
@@ -28,7 +28,7 @@ def mode_table(vehicle: str | dict, track: str | dict, *, speed_kmh: float,
 
     Returns
     -------
-    modes : list of vehicle_models.linearization.Mode
+    modes : list of vehicle_models.linear.linearization.Mode
     names : list of str
         Coordinate names.
     model : vehicle_models.VehicleModel

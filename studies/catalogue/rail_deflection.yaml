@@ -10,7 +10,7 @@ speeds_kmh: [40, 60, 80, 100, 120, 140]
 end_at_curve_share: 0.75
 # Numerical settings of every run (vehicle_models.SolverSettings fields, not physics): those of
 # the curving study (same vehicle, same curves, quasi-static; validated in
-# tests/studies/test_curving_settings.py).
+# tests/studies/catalogue/test_curving_settings.py).
 solver:
   step_s: 0.005                          # [s] time step
   newton_relative_tolerance: 1.0e-3      # [-]

@@ -1,10 +1,11 @@
 """Study ``steering_wear`` (seed 000 Fig. 5): flange wear against speed for three undercarriages,
 their speed limits, and the sensitivity of those limits to conicity and flange clearance.
 
-Wear is the published USFD law of the track set (:func:`studies.metrics.wear_indicators`), not
-fitted to the seed. The wear criterion is the seed's: a configuration may run as fast as its
-flange wear stays at the level of the standard vehicle at 70 km/h (the existing limit on the
-curve); it is also reported against the seed's fixed 1.8 mm per 10 000 km (conclusion 2).
+Wear is the published USFD law of the track set
+(:func:`studies.evaluation.metrics.wear_indicators`), not fitted to the seed. The wear
+criterion is the seed's: a configuration may run as fast as its flange wear stays at the
+level of the standard vehicle at 70 km/h (the existing limit on the curve); it is also
+reported against the seed's fixed 1.8 mm per 10 000 km (conclusion 2).
 
 Outputs: ``steering_wear.csv`` (one row per configuration and speed), ``steering_wear.png``
 (flange and tread wear in mm per 10 000 km with both wear levels, one colour per configuration;

@@ -42,7 +42,7 @@ sensitivity:
 # tabulated value (max Y/Q 0.11 %, wear 0.01 %), 66 s instead of 157 s on 2 cores. Not for
 # tilt_comfort: its controller acts once per step, and at 5 ms the largest tilt angle moved
 # by 6 %.
-# With 10 ms away from the alignment's kinks (coarse_step_s, vehicle_models.solver_settings.
+# With 10 ms away from the alignment's kinks (coarse_step_s, vehicle_models.settings.
 # step_schedule: 5 ms from 5 m before the leading wheelset reaches a kink until the trailing
 # one is 60 m past it), measured against 5 ms throughout: every speed limit of the study and
 # of its sensitivity identical, the runs that stay on the rails within 0.13 % in every

@@ -97,6 +97,6 @@ tolerances:
 # CPU with machine code, of which about 5 s compiling the contact connector and 6 s the
 # post-processing function, which since runs on numpy arrays and compiles nothing, against
 # 8.5 s in Python). Python runs the same laws (results equal to rounding,
-# tests/vehicle_models/test_native_code.py).
+# tests/vehicle_models/machine_code/test_native_code.py).
 solver:
   machine_code: false

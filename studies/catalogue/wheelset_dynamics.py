@@ -23,7 +23,7 @@ from studies.registry import load_study_config
 from studies.results import json_text, table_csv, write_atomic
 from studies.sweep import Case, run_cases
 
-#: Indicators of a case summary (studies.metrics.wheelset_acceleration_indicators).
+#: Indicators of a case summary (studies.evaluation.metrics.wheelset_acceleration_indicators).
 QUANTITIES = {
     "lateral_max_mps2": "wheelset_lateral_acceleration_max_mps2",
     "lateral_rms_mps2": "wheelset_lateral_acceleration_rms_mps2",

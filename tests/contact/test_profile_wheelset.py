@@ -21,7 +21,7 @@ from contact.profile_wheelset import (PATCH_FEED, WHEEL_FEED_SIZE, ProfileContac
                                       profile_forces_in_global_axes)
 from contact.profiles import profile_from_points
 from contact.wheelset import TrackFrame, WheelsetContactParameters, wheelset_rail_forces
-from tests.contact.test_contact_geometry import E, NU, _rail_circle
+from tests.contact.contact_geometry.test_pair import E, NU, _rail_circle
 
 LAM, KV, LOAD, V = 0.05, 1.3e8, 60000.0, 30.0
 FRAME = TrackFrame(origin=(0.0, 0.0, 0.0), tangent=(1.0, 0.0, 0.0), lateral=(0.0, 1.0, 0.0),

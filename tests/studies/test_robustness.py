@@ -4,8 +4,8 @@ Each test is one item of the issue, run as a user would (``python -m studies sim
 this process through :func:`studies.cli.main`, or :func:`studies.simulate`): exit 0 (a
 result), 1 (``derailed`` / ``diverged`` with a cause) or 2 (one ``error:`` line naming the
 file, key and expected range), never a traceback, a hang or a crash. Item 11 (sweeps) is in
-``test_sweep.py``; the property-based test of the loader and ``--set`` in
-``test_fuzz_parameters.py``.
+``tests/studies/sweep/`` (test_run.py, test_records.py, test_backends.py); the property-based
+test of the loader and ``--set`` in ``tests/studies/parameters/test_fuzz.py``.
 """
 
 from __future__ import annotations
@@ -111,16 +111,17 @@ def test_item2_alias_bomb_is_refused_quickly(capsys, tmp_path, monkeypatch):
     """A YAML alias bomb (anchors nested 9 deep) is refused before it is expanded (no Python
     object is constructed from the document), and an offending value is never rendered in
     full (the renderer visits a bounded number of items)."""
-    import studies.parameters as P
+    import studies.parameters.messages as messages
+    import studies.parameters.yaml_files as yaml_files
 
     constructed = []
-    real_construct = P._UniqueKeyLoader.construct_document
+    real_construct = yaml_files._UniqueKeyLoader.construct_document
 
     def construct_document(self, node):
         constructed.append(node)
         return real_construct(self, node)
 
-    monkeypatch.setattr(P._UniqueKeyLoader, "construct_document", construct_document)
+    monkeypatch.setattr(yaml_files._UniqueKeyLoader, "construct_document", construct_document)
     path = tmp_path / "bomb.yaml"
     path.write_text(_bomb_text(), encoding="utf-8")
     code, err, _ = run_cli(capsys, tmp_path, vehicle=str(path))
@@ -135,13 +136,14 @@ def test_item2_alias_bomb_is_refused_quickly(capsys, tmp_path, monkeypatch):
     for _ in range(9):
         value = [value] * 9
     rendered = []
-    real_render = P._render
+    real_render = messages._render
 
     def render(item, budget):
         rendered.append(budget)
         return real_render(item, budget)
 
-    monkeypatch.setattr(P, "_render", render)  # also its recursive calls (a module global)
+    # the module where _show looks it up (also its recursive calls: a module global)
+    monkeypatch.setattr(messages, "_render", render)
     with pytest.raises(ParameterError) as info:
         load_vehicle(COACH, overrides={"source": value})
     assert len(str(info.value)) < 300

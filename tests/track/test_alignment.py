@@ -1,5 +1,8 @@
 """Tests of track.alignment.Alignment against independent references (analytic circles,
-Fresnel integrals, adaptive quadrature of an independently written heading)."""
+Fresnel integrals, adaptive quadrature of an independently written heading): the face (track
+frame and its rates, extensions, projection, scalar types). Its parts are tested in
+test_alignment_segments.py, test_alignment_grid.py, test_alignment_sample.py and
+test_alignment_tables.py."""
 
 from __future__ import annotations
 
@@ -7,165 +10,12 @@ import math
 
 import numpy as np
 import pytest
-from scipy.integrate import quad
-from scipy.special import fresnel
 
+from tests.track.alignment_tracks import CANT, TWO_S, R, reverse_curve_track, seed_like_track
 from track import Alignment
-
-TWO_S = 1.5
-R = 350.0
-CANT = 0.15
-
-
-def seed_like_track():
-    """Straight - transition - left curve R=350, cant 0.15 - transition - straight."""
-    return [
-        {"type": "straight", "length": 100.0},
-        {"type": "transition", "length": 60.0},
-        {"type": "curve", "length": 300.0, "radius": R, "direction": "left", "cant": CANT},
-        {"type": "transition", "length": 60.0},
-        {"type": "straight", "length": 100.0},
-    ]
-
-
-def reverse_curve_track():
-    """Left curve R=500 - transition straight into a right curve R=300 - transition -
-    straight, with short transitions and a segment shorter than the grid step."""
-    return [
-        {"type": "straight", "length": 20.3},
-        {"type": "curve", "length": 150.7, "radius": 500.0, "direction": "left", "cant": 0.1},
-        {"type": "transition", "length": 43.1},
-        {"type": "curve", "length": 0.2, "radius": 300.0, "direction": "right", "cant": 0.12},
-        {"type": "curve", "length": 120.0, "radius": 300.0, "direction": "right", "cant": 0.12},
-        {"type": "transition", "length": 17.9},
-        {"type": "straight", "length": 33.3},
-    ]
-
-
-def reference_heading(segments):
-    """Independent piecewise heading H(s): built from the segment list by hand, integrating
-    the linear curvature of each piece analytically (k0*u + (k1-k0)*u^2/(2L))."""
-    # end curvature of each non-transition segment
-    def k_of(seg):
-        if seg["type"] != "curve" or seg["radius"] >= 1.0e4:
-            return 0.0
-        return (1.0 if seg["direction"] == "left" else -1.0) / seg["radius"]
-
-    pieces = []
-    s = 0.0
-    h = 0.0
-    for i, seg in enumerate(segments):
-        L = seg["length"]
-        if seg["type"] == "transition":
-            ka = k_of(segments[i - 1]) if i > 0 else 0.0
-            kb = k_of(segments[i + 1]) if i + 1 < len(segments) else 0.0
-        else:
-            ka = kb = k_of(seg)
-        pieces.append((s, L, h, ka, kb))
-        h += ka * L + 0.5 * (kb - ka) * L
-        s += L
-
-    def heading(x):
-        if x <= 0.0:
-            return 0.0
-        for s0, L, h0, ka, kb in pieces:
-            if x <= s0 + L:
-                u = x - s0
-                return h0 + ka * u + (kb - ka) * u * u / (2.0 * L)
-        return h
-
-    joints = [p[0] for p in pieces] + [s]
-    return heading, joints
-
-
-def reference_positions(segments, stations):
-    """Centreline points by adaptive quadrature (scipy.integrate.quad, 1e-13) of cos/sin of
-    the independent reference heading, accumulated over sorted stations split at joints."""
-    heading, joints = reference_heading(segments)
-    order = np.argsort(stations)
-    xs = np.empty(len(stations))
-    ys = np.empty(len(stations))
-    x = y = 0.0
-    prev = 0.0
-    for idx in order:
-        s = stations[idx]
-        cuts = [prev] + [j for j in joints if prev < j < s] + [s]
-        for a, b in zip(cuts[:-1], cuts[1:]):
-            x += quad(lambda t: math.cos(heading(t)), a, b, epsabs=1e-13, epsrel=1e-13)[0]
-            y += quad(lambda t: math.sin(heading(t)), a, b, epsabs=1e-13, epsrel=1e-13)[0]
-        prev = s
-        xs[idx] = x
-        ys[idx] = y
-    return xs, ys
 
 
 # ---------------------------------------------------------------------------------------
-def test_circular_arc_heading_and_position():
-    """Circular arc from the origin: heading change = L/R and points on the analytic circle
-    (x = R sin(s/R), y = +-R (1 - cos(s/R))) for left and right curves."""
-    L = 400.0
-    for direction, sign in (("left", 1.0), ("right", -1.0)):
-        a = Alignment([{"type": "curve", "length": L, "radius": R, "direction": direction,
-                        "cant": CANT}], TWO_S)
-        assert a.heading(L) == pytest.approx(sign * L / R, abs=1e-14)
-        assert a.curvature(0.5 * L) == pytest.approx(sign / R, rel=1e-14)
-        s = np.linspace(0.0, L, 1777)
-        smp = a.sample(s)
-        np.testing.assert_allclose(smp["x"], R * np.sin(s / R), rtol=0, atol=1e-9)
-        np.testing.assert_allclose(smp["y"], sign * R * (1.0 - np.cos(s / R)), rtol=0, atol=1e-9)
-        x, y = a.position(L)
-        assert x == pytest.approx(R * math.sin(L / R), abs=1e-9)
-        assert y == pytest.approx(sign * R * (1 - math.cos(L / R)), abs=1e-9)
-
-
-def test_clothoid_and_following_arc_against_fresnel():
-    """Straight -> transition -> curve: the transition is a clothoid, compared with the
-    Fresnel integrals (scipy.special.fresnel), and the following arc with the circle through
-    the clothoid end (centre = end point + R * left normal) to 1e-6 m."""
-    Ls, Lt, Rc, Lc = 50.0, 80.0, 400.0, 120.0
-    a = Alignment([
-        {"type": "straight", "length": Ls},
-        {"type": "transition", "length": Lt},
-        {"type": "curve", "length": Lc, "radius": Rc, "direction": "left", "cant": 0.1},
-    ], TWO_S)
-    A = math.sqrt(Rc * Lt)
-    scale = A * math.sqrt(math.pi)
-    u = np.linspace(0.0, Lt, 3001)
-    S_f, C_f = fresnel(u / scale)
-    smp = a.sample(Ls + u)
-    err = np.hypot(smp["x"] - (Ls + scale * C_f), smp["y"] - scale * S_f)
-    assert err.max() < 1e-6
-    np.testing.assert_allclose(smp["heading"], u**2 / (2 * Rc * Lt), rtol=0, atol=1e-14)
-    # the arc after the clothoid
-    S_e, C_e = fresnel(Lt / scale)
-    xe, ye = Ls + scale * C_e, scale * S_e
-    he = Lt / (2 * Rc)
-    cx, cy = xe - Rc * math.sin(he), ye + Rc * math.cos(he)
-    v = np.linspace(0.0, Lc, 2001)
-    ang = he + v / Rc
-    smp = a.sample(Ls + Lt + v)
-    err = np.hypot(smp["x"] - (cx + Rc * np.sin(ang)), smp["y"] - (cy - Rc * np.cos(ang)))
-    assert err.max() < 1e-6
-    np.testing.assert_allclose(smp["heading"], ang, rtol=0, atol=1e-13)
-
-
-@pytest.mark.parametrize("segments", [seed_like_track(), reverse_curve_track()])
-def test_position_error_everywhere_below_1e_6(segments):
-    """Position at random stations (mostly between grid nodes) and the scalar position()
-    against adaptive quadrature of an independently written heading: error < 1e-6 m."""
-    a = Alignment(segments, TWO_S)
-    rng = np.random.default_rng(1)
-    s = np.sort(rng.uniform(0.0, a.length, 600))
-    xr, yr = reference_positions(segments, s)
-    smp = a.sample(s)
-    assert np.hypot(smp["x"] - xr, smp["y"] - yr).max() < 1e-6
-    scalar = np.array([a.position(float(v)) for v in s])
-    assert np.hypot(scalar[:, 0] - xr, scalar[:, 1] - yr).max() < 1e-6
-    heading, _ = reference_heading(segments)
-    np.testing.assert_allclose([a.heading(float(v)) for v in s], [heading(v) for v in s],
-                               rtol=0, atol=1e-12)
-
-
 @pytest.mark.parametrize("segments", [seed_like_track(), reverse_curve_track()])
 def test_continuity_at_joints(segments):
     """Heading, position, curvature and cant are continuous at joints between a transition
@@ -185,34 +35,6 @@ def test_continuity_at_joints(segments):
             assert abs(a.curvature(sj + eps) - a.curvature(sj - eps)) < 1e-10
             assert abs(a.cant(sj + eps) - a.cant(sj - eps)) < 1e-10
             assert left["curvature_end"] == pytest.approx(right["curvature_start"], abs=1e-15)
-
-
-def test_transition_ramps_linearly():
-    """Mid-transition curvature and cant are the means of the neighbouring values (curve 1/R,
-    cant +0.15 for a left curve; straight 0), also for a reverse-curve transition."""
-    a = Alignment(seed_like_track(), TWO_S)
-    assert a.curvature(130.0) == pytest.approx(0.5 / R, rel=1e-12)
-    assert a.cant(130.0) == pytest.approx(0.5 * CANT, rel=1e-12)
-    assert a.curvature(115.0) == pytest.approx(0.25 / R, rel=1e-12)
-    assert a.cant(505.0) == pytest.approx(0.25 * CANT, rel=1e-12)
-    b = Alignment(reverse_curve_track(), TWO_S)
-    s_mid = 20.3 + 150.7 + 43.1 / 2
-    assert b.curvature(s_mid) == pytest.approx(0.5 * (1 / 500.0 - 1 / 300.0), rel=1e-12)
-    assert b.cant(s_mid) == pytest.approx(0.5 * (0.1 - 0.12), rel=1e-12)
-
-
-def test_consecutive_transitions_form_one_ramp():
-    """Two transitions in a row between a straight and a curve ramp linearly over their
-    combined length (curvature at the inner joint = fraction of length times 1/R)."""
-    a = Alignment([
-        {"type": "straight", "length": 10.0},
-        {"type": "transition", "length": 30.0},
-        {"type": "transition", "length": 10.0},
-        {"type": "curve", "length": 50.0, "radius": 400.0, "direction": "right", "cant": 0.08},
-    ], TWO_S)
-    assert a.curvature(40.0) == pytest.approx(-0.75 / 400.0, rel=1e-12)
-    assert a.cant(40.0) == pytest.approx(-0.75 * 0.08, rel=1e-12)
-    assert a.curvature(25.0) == pytest.approx(-0.375 / 400.0, rel=1e-12)
 
 
 def test_straight_extension_before_start_and_after_end():
@@ -239,20 +61,6 @@ def test_straight_extension_before_start_and_after_end():
     smp = b.sample(np.array([-5.0, 110.0]))
     np.testing.assert_allclose(smp["x"], [-5.0, x], atol=1e-12)
     np.testing.assert_allclose(smp["y"], [0.0, y], atol=1e-12)
-
-
-def test_large_radius_counts_as_straight():
-    """Seed paper 000: a radius of 10 km or more is straight (curvature 0, position on the
-    x axis); 9 999 m is still a curve."""
-    a = Alignment([{"type": "curve", "length": 500.0, "radius": 10_000.0, "direction": "left",
-                    "cant": 0.0}], TWO_S)
-    assert a.curvature(250.0) == 0.0
-    assert a.heading(500.0) == 0.0
-    assert a.position(400.0) == pytest.approx((400.0, 0.0), abs=1e-12)
-    b = Alignment([{"type": "curve", "length": 500.0, "radius": 9_999.0, "direction": "left"}],
-                  TWO_S)
-    assert b.curvature(250.0) == pytest.approx(1 / 9_999.0)
-    assert b.position(400.0)[1] > 1.0
 
 
 @pytest.mark.parametrize("direction", ["left", "right"])
@@ -324,23 +132,6 @@ def test_project_round_trip():
         assert b.lateral_offset(px, py, s) == pytest.approx(off, abs=1e-9)
 
 
-def test_sample_matches_scalar_methods():
-    """The vectorised sample() equals the scalar methods at stations including joints,
-    grid nodes and both extensions, and keeps the input shape."""
-    a = Alignment(reverse_curve_track(), TWO_S)
-    table = a.segments_table()
-    s = np.array([-4.0, 0.0, 0.25, 7.7] + [r["start"] for r in table] + [a.length, a.length + 3])
-    smp = a.sample(s)
-    for key, fn in (("heading", a.heading), ("curvature", a.curvature), ("cant", a.cant),
-                    ("track_roll", a.track_roll)):
-        np.testing.assert_allclose(smp[key], [fn(float(v)) for v in s], rtol=0, atol=1e-15)
-    pos = np.array([a.position(float(v)) for v in s])
-    np.testing.assert_allclose(smp["x"], pos[:, 0], rtol=0, atol=1e-12)
-    np.testing.assert_allclose(smp["y"], pos[:, 1], rtol=0, atol=1e-12)
-    grid = a.sample(np.linspace(0, 10, 6).reshape(2, 3))
-    assert grid["x"].shape == (2, 3) and grid["s"].shape == (2, 3)
-
-
 def test_scalar_methods_return_python_floats():
     """The scalar path returns plain floats (no numpy scalars) for use in user functions."""
     a = Alignment(seed_like_track(), TWO_S)
@@ -348,24 +139,6 @@ def test_scalar_methods_return_python_floats():
               *a.position(200.0), *sum(a.frame(200.0), ()), a.project(*a.position(200.0), 201.0),
               a.lateral_offset(0.0, 1.0, 0.0)]
     assert all(type(v) is float for v in values)
-
-
-def test_heading_range_and_table():
-    """heading_range() equals the min/max of a dense sampling of the heading (S-curve
-    dips below 0), and segments_table() reports starts, ends and the ramp end values."""
-    a = Alignment(reverse_curve_track(), TWO_S)
-    h = a.sample(np.linspace(0, a.length, 20001))["heading"]
-    lo, hi = a.heading_range()
-    assert lo == pytest.approx(h.min(), abs=1e-8) and hi == pytest.approx(h.max(), abs=1e-8)
-    assert lo < 0 < hi
-    table = a.segments_table()
-    assert [r["type"] for r in table] == [s["type"] for s in reverse_curve_track()]
-    assert table[-1]["end"] == pytest.approx(a.length)
-    assert a.length == pytest.approx(sum(s["length"] for s in reverse_curve_track()))
-    assert table[2]["curvature_start"] == pytest.approx(1 / 500.0)
-    assert table[2]["curvature_end"] == pytest.approx(-1 / 300.0)
-    assert table[2]["cant_start"] == pytest.approx(0.1)
-    assert table[2]["cant_end"] == pytest.approx(-0.12)
 
 
 def test_empty_alignment_is_endless_straight():
@@ -376,21 +149,6 @@ def test_empty_alignment_is_endless_straight():
     assert a.position(0.0) == (0.0, 0.0)
     assert a.heading_range() == (0.0, 0.0) and a.segments_table() == []
     assert a.frame(3.0)[3] == (0.0, 0.0, 1.0)
-
-
-@pytest.mark.parametrize("bad, word", [
-    ({"type": "spiral", "length": 10.0}, "spiral"),
-    ({"type": "straight", "length": -1.0}, "length"),
-    ({"type": "curve", "length": 10.0, "radius": 300.0, "direction": "up"}, "direction"),
-    ({"type": "curve", "length": 10.0, "radius": 300.0, "direction": "left", "cant": -0.1},
-     "cant"),
-    ({"type": "curve", "length": 10.0, "direction": "left"}, "radius"),
-    ({"type": "straight", "length": 10.0, "radius": 5.0}, "radius"),
-])
-def test_invalid_segments_raise(bad, word):
-    """Invalid segment dicts raise ValueError naming the offending item."""
-    with pytest.raises(ValueError, match=word):
-        Alignment([bad], TWO_S)
 
 
 @pytest.mark.parametrize("s", [-5.0, 50.0, 130.0, 155.0, 250.0, 470.0, 500.0, 700.0])

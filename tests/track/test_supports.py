@@ -15,8 +15,10 @@ from scipy.integrate import quad
 from track.beam_foundation import (characteristic_length, deflection_shape, flexibility_matrix,
                                    rail_point_stiffness)
 from track.support_stiffness import deterministic_support_stiffness, support_stiffness
-from track.supports import (REDUCED_MASS_FACTOR, StiffnessAlongTrack, neighbour_springs,
-                            reduced_mass, reduced_mass_at_stiffness, support_reaction)
+from track.supports import (REDUCED_MASS_FACTOR, StiffnessAlongTrack, neighbour_flexibility,
+                            neighbour_shares, neighbour_springs, rail_stiffness_along_track,
+                            reduced_mass, reduced_mass_at_stiffness, support_reaction,
+                            window_reduced_mass)
 
 EI = 7.45e6        # R65 vertical E*I [N m^2]
 MODULUS = 1.0e8    # foundation modulus [N/m^2]
@@ -111,3 +113,47 @@ def test_stiffness_along_track_equals_eq13_and_stays_in_its_bounds():
     assert det.max() > 1.48e8 + 2e7 and math.isclose(
         deterministic_support_stiffness(0.0, base_stiffness=1.48e8, first_amplitude=2e7,
                                         second_amplitude=1e7, rail_length=25.0), 1.48e8)
+
+
+def test_neighbour_shares_group_the_wheelsets_of_a_bogie():
+    """Two bogies of two wheelsets 2.5 m apart (17.5 m between bogies): per bogie the
+    support shares and the coupling are neighbour_springs' over k_p, the static factor is
+    the row sum of the flexibility times k_p, wheelsets of different bogies do not couple;
+    without a lateral beam the lateral shares stay 1 and the lateral couplings 0."""
+    k_p = rail_point_stiffness(EI, MODULUS)
+    length = characteristic_length(EI, MODULUS)
+    x = (10.0, 7.5, -7.5, -10.0)
+    vertical, lateral, couplings, static = neighbour_shares(
+        x, 2, vertical_stiffness=k_p, vertical_length=length, lateral_stiffness=3.0e7,
+        lateral_length=None)
+    support, coupling = neighbour_springs([10.0, 7.5], point_stiffness=k_p,
+                                          characteristic_length_m=length)
+    np.testing.assert_array_equal(vertical, np.tile(support / k_p, 2))
+    np.testing.assert_array_equal(lateral, np.ones(4))
+    assert couplings == [(0, 1, float(coupling[0, 1]), 0.0), (2, 3, float(coupling[0, 1]), 0.0)]
+    flex = neighbour_flexibility([10.0, 7.5], point_stiffness=k_p,
+                                 characteristic_length_m=length)
+    np.testing.assert_array_equal(static, np.tile(flex.sum(axis=1) * k_p, 2))
+    assert static[0] < 1.0  # the neighbour lifts the rail (eta < 0 at 2.5 m)
+    # one wheelset per bogie: nothing interacts
+    alone = neighbour_shares(x, 1, vertical_stiffness=k_p, vertical_length=length,
+                             lateral_stiffness=3.0e7, lateral_length=1.0)
+    assert alone[2] == [] and np.all(alone[0] == 1.0) and np.all(alone[3] == 1.0)
+
+
+def test_window_reduced_mass_and_rail_stiffness_along_track():
+    """The window's mass is twice the reduced mass at the mean of its rails' stiffnesses;
+    the rails' stiffness tables are eq. 13 with seeds seed and seed + 1."""
+    k_p = rail_point_stiffness(EI, MODULUS)
+    assert window_reduced_mass(0.8 * k_p, 1.2 * k_p, mass_per_length=324.0,
+                               bending_stiffness=EI) == 2.0 * reduced_mass_at_stiffness(
+        0.5 * (0.8 * k_p + 1.2 * k_p), mass_per_length=324.0, bending_stiffness=EI)
+    var = dict(first_amplitude=2e7, second_amplitude=1e7, rail_length=25.0,
+               sleeper_spacing=0.543, variation=0.2, seed=4)
+    left, right = rail_stiffness_along_track(1.48e8, var)
+    x = np.linspace(0.0, 60.0, 301)
+    kw = {k: v for k, v in var.items() if k != "seed"}
+    np.testing.assert_array_equal([left(v) for v in x],
+                                  support_stiffness(x, base_stiffness=1.48e8, seed=4, **kw))
+    np.testing.assert_array_equal([right(v) for v in x],
+                                  support_stiffness(x, base_stiffness=1.48e8, seed=5, **kw))

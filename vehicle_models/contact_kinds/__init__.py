@@ -1,6 +1,6 @@
 """Wheel-rail contact kinds of the vehicle model: one module per kind, one small interface.
 
-:class:`~vehicle_models.assembly.VehicleModel` asks :func:`contact_kind` for its wheels'
+:class:`~vehicle_models.assembly.model.VehicleModel` asks :func:`contact_kind` for its wheels'
 contact and then only calls, on the object it gets:
 
 - ``connector(index)``: the Exudyn connector user function of wheelset ``index``'s contact
@@ -8,17 +8,17 @@ contact and then only calls, on the object it gets:
 - ``generalised(nodes)`` (optional): the ``forceUserFunction`` of one ``ObjectGenericODE2``
   on all wheelsets' Tait-Bryan ``nodes`` that applies every contact, or None; the model then
   builds ``connector(index)`` per wheelset
-  (:meth:`vehicle_models.compiled_contact.CompiledContacts.generalised`);
+  (:meth:`vehicle_models.machine_code.compiled_contact.CompiledContacts.generalised`);
 - ``fed``: whether the PreStep calls ``update`` (the connectors have a per-step feed);
 - ``update(positions, velocities, *, rows=None)``: the PreStep feed, with the wheelsets'
   centres and their velocities at the start of the step [m, m/s] (lists of 3 floats,
   wheelsets in order); returns their lateral offsets [m] or None;
 - ``ahead``: whether ``update`` takes ``rows``, the wheelsets' track rows of this step
-  (:meth:`vehicle_models.track_ahead.TrackAhead.rows` of the points ``[*position,
+  (:meth:`vehicle_models.machine_code.track_ahead.TrackAhead.rows` of the points ``[*position,
   *velocity]`` from ``state.stations``), which the PreStep then computes in one call with
   the tangential elements' (else ``update`` computes them or needs none);
 - ``wheelset_columns(name, out)``: the per-wheelset time series of the solved model (adds
-  ``{name}.*`` columns to ``out``, :mod:`vehicle_models.recording`);
+  ``{name}.*`` columns to ``out``, :mod:`vehicle_models.run.recording`);
 - ``rest_height``: the height [m] of a wheelset centre above the rail tops in the rigid,
   centred state (the rolling radius for a cone), for the initial poses.
 

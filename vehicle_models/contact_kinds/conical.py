@@ -1,9 +1,10 @@
 """The conical contact kind: :mod:`contact.wheelset`'s law for every wheelset.
 
-The connector is compiled (:mod:`vehicle_models.compiled_contact`, the default), recorded for
-C++ (:mod:`vehicle_models.symbolic_contact`) or the Python reference function below, by
-``solver.contact_functions``; the PreStep feeds the compiled or symbolic functions' track.
-Moved unchanged from ``VehicleModel`` and :mod:`vehicle_models.recording` (the interface:
+The connector is compiled (:mod:`vehicle_models.machine_code.compiled_contact`, the default)
+or the Python reference function below, by ``solver.contact_functions``; the PreStep feeds the
+compiled functions' track. (The law recorded for C++ with Exudyn's symbolic module,
+``contact_functions="symbolic"``, minutes per simulated second, is retired: issue 25.)
+Moved unchanged from ``VehicleModel`` and :mod:`vehicle_models.run.recording` (the interface:
 :mod:`vehicle_models.contact_kinds`).
 """
 
@@ -13,10 +14,10 @@ import numpy as np
 
 from contact.vectorised import row_function
 from contact.wheelset import DETAIL_KEYS, details_function, wheelset_rail_forces
-from vehicle_models.compiled_contact import compiled_contacts
-from vehicle_models.native_code import cached_optimise, law_cache
-from vehicle_models.recording import (SIDES, _frames_along, _rotations, dot3,
-                                      outer_rail_values)
+from vehicle_models.machine_code.compiled_contact import compiled_contacts
+from vehicle_models.machine_code.frames_along import (SIDES, _frames_along, _rotations, dot3,
+                                                      outer_rail_values)
+from vehicle_models.machine_code.native_code import cached_optimise, law_cache
 
 #: Per-wheel columns named as the contact law's details (``contact.wheelset.DETAIL_KEYS``).
 _DETAIL_COLUMNS = ("wear_index", "flange_wear_index", "flange_normal_force",
@@ -25,7 +26,7 @@ _DETAIL_COLUMNS = ("wear_index", "flange_wear_index", "flange_normal_force",
 
 
 class ConicalContactKind:
-    """The conical wheel-rail contact of a :class:`~vehicle_models.assembly.VehicleModel`."""
+    """The conical wheel-rail contact of a :class:`~vehicle_models.assembly.model.VehicleModel`."""
 
     name = "conical"
 
@@ -38,20 +39,13 @@ class ConicalContactKind:
         """Connector user function of wheelset ``index``'s rail contact.
 
         ``solver.contact_functions == "compiled"``: the function below traced into one float
-        function, its track frame fed by ``update`` (:mod:`vehicle_models.compiled_contact`);
-        ``"symbolic"``: the law recorded for C++ evaluation, its track frame and axes fed by
-        ``update`` (:mod:`vehicle_models.symbolic_contact`); otherwise (and for
-        ``"symbolic"`` without ``exudyn.symbolic``) the Python function below, the reference.
+        function, its track frame fed by ``update``
+        (:mod:`vehicle_models.machine_code.compiled_contact`); ``"python"``: the Python function
+        below, the reference.
         """
         model = self.model
         if model.solver.contact_functions == "compiled":
             return compiled_contacts(model).function(index)
-        if model.solver.contact_functions == "symbolic":
-            from vehicle_models.symbolic_contact import symbolic_contacts
-
-            feeder = symbolic_contacts(model)
-            if feeder is not None:
-                return feeder.function(index)
         locator = model.locator
         params = model.contact
         stations = model.state.stations
@@ -76,26 +70,23 @@ class ConicalContactKind:
 
     def generalised(self, nodes: list[int]):
         """The compiled contacts of all wheelsets as one generic object's function
-        (:meth:`vehicle_models.compiled_contact.CompiledContacts.generalised`), or None: then
-        :meth:`connector` per wheelset."""
+        (:meth:`vehicle_models.machine_code.compiled_contact.CompiledContacts.generalised`), or
+        None: then :meth:`connector` per wheelset."""
         if self.model.solver.contact_functions != "compiled":
             return None
         return compiled_contacts(self.model).generalised(nodes)
 
     def update(self, positions: list, velocities: list, *,
                rows: list | None = None) -> list | None:
-        """PreStep: the compiled or symbolic functions' track for this step; returns the
+        """PreStep: the compiled functions' track for this step; returns the
         wheelsets' lateral offsets [m] the compiled feed computes on the way, else None.
         ``rows``: the compiled feed's track rows when the PreStep computed them
-        (:meth:`vehicle_models.compiled_contact.CompiledContacts.update`)."""
+        (:meth:`vehicle_models.machine_code.compiled_contact.CompiledContacts.update`)."""
         model = self.model
         offsets = None
         compiled = model.__dict__.get("compiled_contacts")
         if compiled is not None:
             offsets = compiled.update(positions, velocities, rows=rows)
-        symbolic = model.__dict__.get("symbolic_contacts")
-        if symbolic is not None:
-            offsets = symbolic.update(positions, velocities)
         return offsets
 
     @property
@@ -105,20 +96,19 @@ class ConicalContactKind:
 
     @property
     def fed(self) -> bool:
-        """Whether :meth:`update` needs the wheelsets' velocities (a compiled or symbolic
-        connector)."""
-        return any(self.model.__dict__.get(k) is not None
-                   for k in ("compiled_contacts", "symbolic_contacts"))
+        """Whether :meth:`update` needs the wheelsets' velocities (a compiled connector)."""
+        return self.model.__dict__.get("compiled_contacts") is not None
 
     def wheelset_columns(self, name: str, out: dict) -> None:
-        """The ``{name}.*`` time series of the solved model (:mod:`vehicle_models.recording`)."""
+        """The ``{name}.*`` time series of the solved model
+        (:mod:`vehicle_models.run.recording`)."""
         conical_wheelset_columns(self.model, name, out)
 
 
 def details_rows(params, *, spin: bool):
     """``contact.wheelset.details_function`` over the rows of an array of states
     (:func:`contact.vectorised.row_function`; cached per parameter set:
-    :func:`~vehicle_models.native_code.law_cache`)."""
+    :func:`~vehicle_models.machine_code.native_code.law_cache`)."""
     cache = law_cache(params)
     key = ("details_rows", spin)
     if key not in cache:

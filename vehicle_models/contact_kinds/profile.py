@@ -2,10 +2,11 @@
 
 Each wheelset's connector is the law of :mod:`contact.profile_wheelset` traced once into a
 float function (:mod:`contact.compiled`), like the conical compiled connector
-(:mod:`vehicle_models.compiled_contact`): the PreStep feeds the track frame at the predicted
-station and, per wheel, the table's candidate patches at the predicted lateral shift relative
-to that wheel's rail (values and slopes, :meth:`contact.profile_wheelset.ProfileContact.feed`);
-the traced law expands them to first order about that shift. No table lookup runs per call.
+(:mod:`vehicle_models.machine_code.compiled_contact`): the PreStep feeds the track frame at the
+predicted station and, per wheel, the table's candidate patches at the predicted lateral shift
+relative to that wheel's rail (values and slopes,
+:meth:`contact.profile_wheelset.ProfileContact.feed`); the traced law expands them to first order
+about that shift. No table lookup runs per call.
 
 Columns (besides the conical kind's ``y``, ``yaw``, ``{side}.Y``, ``{side}.Q``, ...):
 ``ws{i}.{side}.patches`` (loaded patches, 0-2) and per patch ``ws{i}.{side}.patch{j}.
@@ -33,17 +34,18 @@ from contact.profile_wheelset import (PATCH_DETAIL_KEYS, PATCH_FEED, PATCHES,
                                       profile_forces_in_global_axes)
 from contact.vectorised import row_function
 from contact.wheelset import TrackFrame, frame_ahead
-from vehicle_models.compiled_contact import (_FEED_INPUTS, _JOINT_INPUTS, CompiledContacts,
-                                             generalised_machine_law, joint_connector,
-                                             machine_law)
-from vehicle_models.joint_frames import joint_load, joint_state
-from vehicle_models.native_code import cached_optimise, law_cache, native_module
-from vehicle_models.recording import (SIDES, _frames_along, _rotations, dot3,
-                                      outer_rail_values)
+from vehicle_models.errors import IncompatibleParameters
+from vehicle_models.machine_code.compiled_contact import (_FEED_INPUTS, _JOINT_INPUTS,
+                                                          CompiledContacts,
+                                                          generalised_machine_law, joint_connector,
+                                                          machine_law)
+from vehicle_models.machine_code.frames_along import (SIDES, _frames_along, _rotations, dot3,
+                                                      outer_rail_values)
+from vehicle_models.machine_code.joint_frames import joint_load, joint_state
+from vehicle_models.machine_code.native_code import cached_optimise, law_cache, native_module
+from vehicle_models.machine_code.step_feed import FEED_KERNELS
 
 _PROFILE_INPUTS = tuple(f"profile{k}" for k in range(2 * WHEEL_FEED_SIZE))
-#: The functions of :mod:`contact.profile_feed` compiled together for the PreStep feed.
-FEED_KERNELS = ("roll_and_rate", "wheel_feed", "wheelset_feeds")
 
 
 def _unpack_frame(f):
@@ -64,7 +66,7 @@ def profile_connector_law(params, joint_rows: tuple, *, spin: bool = False,
     values, the track feed (33 floats) and the profile feed (``2 WHEEL_FEED_SIZE``) as two
     float64 arrays (``native``'s ``packed``; ``spin``: the last argument is the spin angle for
     the imbalance force; ``machine_code``: compiled by
-    :func:`vehicle_models.native_code.native`)."""
+    :func:`vehicle_models.machine_code.native_code.native`)."""
     return machine_law(params, ("profile_connector", joint_rows, spin, machine_code),
                        lambda: _traced_profile_connector(params, joint_rows, spin=spin),
                        _PACKED, machine_code=machine_code)
@@ -76,10 +78,10 @@ _PACKED = (len(_JOINT_INPUTS), (len(_FEED_INPUTS), len(_PROFILE_INPUTS)))
 
 
 def generalised_profile_law(params, joint_rows: tuple):
-    """:func:`vehicle_models.compiled_contact.generalised_law` of the profile connector: every
-    wheelset's profile contact from their nodes' coordinates in one machine-code call (cached
-    per parameter set: :func:`~vehicle_models.native_code.law_cache`), or None without
-    machine code."""
+    """:func:`vehicle_models.machine_code.compiled_contact.generalised_law` of the profile
+    connector: every wheelset's profile contact from their nodes' coordinates in one machine-code
+    call (cached per parameter set: :func:`~vehicle_models.machine_code.native_code.law_cache`), or
+    None without machine code."""
     return generalised_machine_law(
         params, ("generalised profile", joint_rows),
         lambda: _traced_profile_connector(params, joint_rows, spin=False), _PACKED)
@@ -87,7 +89,7 @@ def generalised_profile_law(params, joint_rows: tuple):
 
 def _traced_profile_connector(params, joint_rows: tuple, *, spin: bool):
     """The traced float function of :func:`profile_connector_law` (cached per parameter
-    set: :func:`~vehicle_models.native_code.law_cache`)."""
+    set: :func:`~vehicle_models.machine_code.native_code.law_cache`)."""
     cache = law_cache(params)
     key = ("profile_connector traced", joint_rows, spin)
     fn = cache.get(key)
@@ -116,7 +118,7 @@ def _traced_profile_connector(params, joint_rows: tuple, *, spin: bool):
 
 
 class ProfileContactKind(CompiledContacts):
-    """Profile wheel-rail contact of a :class:`~vehicle_models.assembly.VehicleModel`."""
+    """Profile wheel-rail contact of a :class:`~vehicle_models.assembly.model.VehicleModel`."""
 
     name = "profile"
     fed = True
@@ -125,20 +127,16 @@ class ProfileContactKind(CompiledContacts):
         super().__init__(model)
         params = model.contact
         if params.explicit_spin_inertia is not None:
-            from vehicle_models.assembly import IncompatibleParameters
-
             raise IncompatibleParameters(
                 "wheelset.gyroscopic: the profile contact needs 'engine' (a spinning body): "
                 "'explicit' and 'none' prescribe the spin V/r0, which a profile's rolling "
                 "radii, varying with the shift, do not keep")
         if model.windows is not None:
-            from vehicle_models.assembly import IncompatibleParameters
-
             raise IncompatibleParameters("wheelset.profile: the profile contact runs on tracks "
                                          "without supports (track windows)")
         self.profile = ProfileContact(table, params)
         #: the nearer end of the table's lateral shifts [m]: a wheelset beyond it stops the
-        #: run (:meth:`~vehicle_models.assembly.VehicleModel.lateral_limit`)
+        #: run (:meth:`~vehicle_models.assembly.model.VehicleModel.lateral_limit`)
         self.table_edge_m = min(abs(table.shifts[0]), abs(table.shifts[-1]))
         #: height of a wheelset centre above the rail tops, rigid and centred [m]
         self.rest_height = self.profile.rigid_height(0.0)
@@ -300,9 +298,9 @@ _FRAME_INPUTS = tuple(f"{v}_{k}" for v in ("origin", "tangent", "lateral", "norm
 def profile_details_law(params):
     """:meth:`ProfileContactKind.details_at`'s law traced into one float function and
     evaluated over the rows of an array (:func:`contact.vectorised.row_function`; cached per
-    parameter set: :func:`~vehicle_models.native_code.law_cache`): a row is the wheelset's
-    position, velocity, axle and angular velocity (3 each, global), the track frame's fields
-    (``FramesAlong.inputs``) and the table's feed at its shift (``2 WHEEL_FEED_SIZE``); its
+    parameter set: :func:`~vehicle_models.machine_code.native_code.law_cache`): a row is the
+    wheelset's position, velocity, axle and angular velocity (3 each, global), the track frame's
+    fields (``FramesAlong.inputs``) and the table's feed at its shift (``2 WHEEL_FEED_SIZE``); its
     values the force and moment (6), the lateral displacement, then per wheel (left, right)
     ``Y``, ``Q``, the total normal force and the values of ``PROFILE_DETAIL_KEYS``."""
     cache = law_cache(params)

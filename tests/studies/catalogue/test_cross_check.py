@@ -13,8 +13,8 @@ from studies.catalogue.cross_check import kink_comparison, matched_modes
 from studies.parameters import load_track, load_vehicle
 from vehicle_models.lagrange import (LagrangeModel, classical_wheelset_critical_speed,
                                      linear_critical_speed)
-from vehicle_models.linearization import exudyn_modes
-from vehicle_models.stability import first_instability
+from vehicle_models.linear.linearization import exudyn_modes
+from vehicle_models.linear.stability import first_instability
 
 
 @pytest.fixture(scope="module")

@@ -1,5 +1,5 @@
 """The ``curving`` study's solver settings (its YAML ``solver`` section: none, i.e. the step
-policy of vehicle_models.solver_settings.case_step_policy) against the defaults.
+policy of vehicle_models.settings.step_policy.case_step_policy) against the defaults.
 
 Convergence check: the same run with the dynamic cases' default step and Newton tolerance
 (2 ms, 1e-4, given explicitly) and with the study's coarser ones (the policy: 5 ms at 100 km/h,
@@ -15,8 +15,9 @@ import studies
 from studies.catalogue.curving import study_cases
 from studies.parameters import ParameterError
 from studies.registry import load_study_config, study_solver_options
-from vehicle_models.solver_settings import (QUASI_STATIC_LONG_STEP_S,
-                                            QUASI_STATIC_NEWTON_TOLERANCE, QUASI_STATIC_STEP_S)
+from vehicle_models.settings.step_policy import (QUASI_STATIC_LONG_STEP_S,
+                                                 QUASI_STATIC_NEWTON_TOLERANCE,
+                                                 QUASI_STATIC_STEP_S)
 
 
 @pytest.fixture(scope="module")

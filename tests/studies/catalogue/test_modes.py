@@ -5,8 +5,8 @@ import numpy as np
 
 from studies.catalogue.modes import mode_table
 from studies.plotting import contact_sheet, plot_mode_shape
-from vehicle_models.mode_labels import dominant_coordinate
-from vehicle_models.mode_shapes import mode_shape_triangles
+from vehicle_models.linear.mode_labels import dominant_coordinate
+from vehicle_models.linear.mode_shapes import mode_shape_triangles
 
 
 def test_mode_images_are_non_blank_pngs_of_the_set_size(tmp_path):

@@ -6,7 +6,7 @@ import pytest
 
 from studies.catalogue import steering_wear
 from studies.catalogue import travel_time as travel_time_study
-from studies.criteria import find_speed_limit
+from studies.evaluation.criteria import find_speed_limit
 from studies.speed_sweeps import CRITERIA, ConfigurationRuns
 
 
