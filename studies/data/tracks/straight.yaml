@@ -14,8 +14,8 @@ source: >-
   rounded to 1.3e8; the lateral rail-head stiffness under a flange (seed 000 eq. 9-10 push-out)
   and the dampings are order-of-magnitude estimates.
 assumptions:
-  - "gauge_corner_radius 15 mm: the R65 rail head's gauge-corner radius as commonly quoted for the GOST R 51685 profile (unverified); it sets the flange patch's Hertz ellipse against a straight flange flank (contact/wheelset.py, vehicle_models/wheel_rail.py flange_ellipse)."
-  - "wheel wear: the USFD T-gamma/A wear function of R8T wheel steel on UIC60 900A rail (Braghin, Lewis, Dwyer-Joyce, Bruni, Wear 261, 2006, wear model section; twin-disc data of Lewis and Dwyer-Joyce, Proc. IMechE Part J 218, 2004), applied per time sample to the flange and the tread contact, mass spread over the patch width 2b; published coefficients, not fitted to any result of this project (contact/wear.py)."
+  - "gauge_corner_radius 15 mm: the R65 rail head's gauge-corner radius as commonly quoted for the GOST R 51685 profile (unverified); it sets the flange patch's Hertz ellipse against a straight flange flank (contact/wheelset/, vehicle_models/vehicle/wheel_rail.py flange_ellipse)."
+  - "wheel wear: the USFD T-gamma/A wear function of R8T wheel steel on UIC60 900A rail (Braghin, Lewis, Dwyer-Joyce, Bruni, Wear 261, 2006, wear model section; twin-disc data of Lewis and Dwyer-Joyce, Proc. IMechE Part J 218, 2004), applied per time sample to the flange and the tread contact, mass spread over the patch width 2b; published coefficients, not fitted to any result of this project (contact/wear/usfd.py)."
   - "rail_centre_distance 1.6 m: 1520 mm gauge plus one R65 head width (75 mm), rounded."
   - "rail lateral stiffness 2.5e7 N/m per wheel: estimate of the order (20-40 MN/m) of the lateral rail-head stiffness of ballasted concrete-sleeper track; lateral damping 1e5 N s/m: estimate."
   - "vertical damping 1e5 N s/m per wheel: estimate for ballasted track."

@@ -17,7 +17,7 @@ assumptions:
   - "rail_centre_distance 1.5 m: 1435 mm gauge plus one 60E1 head width (72 mm), rounded (the value manchester_vehicle1 is built for)."
   - "rail lateral stiffness 2.5e7 N/m, lateral damping 1e5 N s/m, vertical stiffness 1.3e8 N/m and damping 1e5 N s/m per wheel: the estimates of the 1520 mm sets (ballasted concrete-sleeper track)."
   - "dry rail: friction coefficient 0.3; steel E = 2.1e11 Pa, nu = 0.28."
-  - "wheel wear: the USFD T-gamma/A wear function of R8T wheel steel on UIC60 900A rail (Braghin, Lewis, Dwyer-Joyce, Bruni, Wear 261, 2006, wear model section; twin-disc data of Lewis and Dwyer-Joyce, Proc. IMechE Part J 218, 2004), applied per time sample to the flange and the tread contact, mass spread over the patch width 2b; published coefficients, not fitted to any result of this project (contact/wear.py)."
+  - "wheel wear: the USFD T-gamma/A wear function of R8T wheel steel on UIC60 900A rail (Braghin, Lewis, Dwyer-Joyce, Bruni, Wear 261, 2006, wear model section; twin-disc data of Lewis and Dwyer-Joyce, Proc. IMechE Part J 218, 2004), applied per time sample to the flange and the tread contact, mass spread over the patch width 2b; published coefficients, not fitted to any result of this project (contact/wear/usfd.py)."
   - "gauge_corner_radius 13 mm: the R13 gauge-corner arc of the 60E1 head (EN 13674-1 drawing), for the conical model's flange Hertz ellipse."
   - "perfect geometry: no irregularities."
 rail_centre_distance: 1.5                # [m] 2S, conical model

@@ -21,13 +21,13 @@ source: >-
   estimates for ballasted track chosen so that the vertical point stiffness 2kL = 1.48e8 N/m
   matches the 1.5e8 N/m assumed above.
 assumptions:
-  - "gauge_corner_radius 15 mm: the R65 rail head's gauge-corner radius as commonly quoted for the GOST R 51685 profile (unverified); it sets the flange patch's Hertz ellipse against a straight flange flank (contact/wheelset.py, vehicle_models/wheel_rail.py flange_ellipse)."
+  - "gauge_corner_radius 15 mm: the R65 rail head's gauge-corner radius as commonly quoted for the GOST R 51685 profile (unverified); it sets the flange patch's Hertz ellipse against a straight flange flank (contact/wheelset/, vehicle_models/vehicle/wheel_rail.py flange_ellipse)."
   - "supports: vertical foundation modulus 1.0e8 N/m^2 per rail (estimate for concrete sleepers on ballast, range 5e7-1.5e8); lateral 3.0e7 N/m^2 (estimate); foundation dampings chosen for point dampings 1.5cL of about 1e5 and 5e4 N s/m."
   - "supports: mass per metre of one rail 324 kg/m = rail 64.7 + half a sleeper 135 kg per 0.543 m (249) + fastenings about 10 kg/m; reduced mass 1.5 m' L = 359 kg per wheel (track.supports)."
   - "supports: dry friction of the supports 2 kN vertical and 1 kN lateral per wheel: estimates (seed 001 prints no values)."
   - "supports: contact stiffness 1.4e9 N/m = linearised Hertz contact (see source); contact damping 2e4 N s/m estimate."
   - "supports: stiffness variation along the rail (seed 001 eq. 13) A = 2e7 N/m, B = 1e7 N/m, rail length 25 m, up to 20 % random change between sleeper bays: estimates shaped after seed 001 Pic. 4."
-  - "wheel wear: the USFD T-gamma/A wear function of R8T wheel steel on UIC60 900A rail (Braghin, Lewis, Dwyer-Joyce, Bruni, Wear 261, 2006, wear model section; twin-disc data of Lewis and Dwyer-Joyce, Proc. IMechE Part J 218, 2004), applied per time sample to the flange and the tread contact, mass spread over the patch width 2b; published coefficients, not fitted to any result of this project (contact/wear.py)."
+  - "wheel wear: the USFD T-gamma/A wear function of R8T wheel steel on UIC60 900A rail (Braghin, Lewis, Dwyer-Joyce, Bruni, Wear 261, 2006, wear model section; twin-disc data of Lewis and Dwyer-Joyce, Proc. IMechE Part J 218, 2004), applied per time sample to the flange and the tread contact, mass spread over the patch width 2b; published coefficients, not fitted to any result of this project (contact/wear/usfd.py)."
   - "rail_centre_distance 1.6 m: 1520 mm gauge plus one R65 head width (75 mm), rounded."
   - "rail lateral stiffness 2.5e7 N/m per wheel: estimate of the order (20-40 MN/m) of the lateral rail-head stiffness of ballasted concrete-sleeper track; lateral damping 1e5 N s/m: estimate."
   - "vertical damping 1e5 N s/m per wheel: estimate for ballasted track."
