@@ -60,11 +60,11 @@ def test_wheelset_feeds_are_both_wheels_feeds(cone):
 
 
 def test_compiled_feed_gives_the_python_values(cone, monkeypatch, tmp_path):
-    """numba (vehicle_models.native_code.native_module) on the padded numpy tables against
+    """numba (vehicle_models.machine_code.native_code.native_module) on the padded numpy tables against
     Python on the lists, over and beyond the grid: equal to 1e-12."""
     pytest.importorskip("numba")
-    from vehicle_models.contact_kinds.profile import FEED_KERNELS
-    from vehicle_models.native_code import NATIVE_ENV, native_module
+    from vehicle_models.machine_code.step_feed import FEED_KERNELS
+    from vehicle_models.machine_code.native_code import NATIVE_ENV, native_module
 
     monkeypatch.setenv("RAILWAY_EXUDYN_CACHE", str(tmp_path))
     monkeypatch.setenv(NATIVE_ENV, "1")

@@ -107,12 +107,12 @@ def test_project_reports_no_convergence_as_nan_and_the_method_raises():
 
 
 def test_compiled_functions_give_the_python_values(monkeypatch, tmp_path):
-    """The functions compiled by numba (vehicle_models.native_code.native_module) on the numpy
+    """The functions compiled by numba (vehicle_models.machine_code.native_code.native_module) on the numpy
     tables against the Python functions on the lists: equal to 1e-12 m (the math library's
     last bits may differ)."""
     pytest.importorskip("numba")
-    from vehicle_models.native_code import NATIVE_ENV, native_module
-    from vehicle_models.track_ahead import KERNELS
+    from vehicle_models.machine_code.native_code import NATIVE_ENV, native_module
+    from vehicle_models.machine_code.track_ahead import KERNELS
 
     monkeypatch.setenv("RAILWAY_EXUDYN_CACHE", str(tmp_path))
     monkeypatch.setenv(NATIVE_ENV, "1")

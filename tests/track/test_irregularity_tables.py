@@ -12,7 +12,7 @@ import pytest
 
 from track import RailIrregularities
 from track import irregularity_tables as it
-from vehicle_models.native_code import NATIVE_ENV, native_module
+from vehicle_models.machine_code.native_code import NATIVE_ENV, native_module
 
 ITEMS = [
     {"type": "random", "rail": "both", "direction": "lateral",

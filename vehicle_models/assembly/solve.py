@@ -120,12 +120,14 @@ def set_step(model, step: float) -> None:
 
 def solve(model, duration: float) -> None:
     """Integrate for ``duration`` seconds; sets ``state.status`` (``ok``, ``derailed``,
-    ``diverged``) instead of raising when the solver fails.
+    ``diverged``, or ``error`` for a record that :func:`check_record` finds incomplete)
+    instead of raising when the solver fails.
 
-    With ``solver.coarse_step_s`` the run is integrated stretch by stretch
-    (:func:`step_schedule_for`, kept in ``model.step_schedule``): each stretch is one
-    Exudyn solve that starts from the state the one before ended with, its sensors
-    appended at the same sampling instants."""
+    The run is integrated stretch by stretch (:func:`step_schedule_for`, kept in
+    ``model.step_schedule``): one stretch at ``solver.step_s``, or the stretches of a
+    ``coarse_step_s`` schedule, and a short tail where the end is no whole number of steps
+    away; each stretch is one Exudyn solve that starts from the state the one before ended
+    with, its sensors appended at the same sampling instants."""
     schedule = model.step_schedule = step_schedule_for(model, duration)
     model.newton_statistics = {"time_steps": 0, "iterations": 0, "jacobians": 0}
     fine = model.solver.step_s

@@ -44,7 +44,7 @@ Physics contained (and that of the multibody model it is meant to reproduce)
   ``h / 2S``) [D 2.4].
 * Wheel-rail contact [D 5]: conical treads (normals tilted by ``atan(lambda)`` relative to an axle
   rolled by ``lambda y / e``), Kalker's linear creep (f11, f22, f23 of
-  :func:`vehicle_models.wheel_rail.contact_parameters` at the static wheel load, scaled with the
+  :func:`vehicle_models.vehicle.wheel_rail.contact_parameters` at the static wheel load, scaled with the
   load as in the multibody model), the lateral creepage including the contact point's velocity
   ``r0 * dphi/dt`` (Klingel wavelength ``2 pi sqrt(r0 e / lambda + r0^2)``), the gravitational
   stiffness of the tilted normals (``(2 + lambda^2) W lambda / e``, see [D 5.3]: twice the
