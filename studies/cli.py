@@ -71,20 +71,29 @@ examples:
 
 --set keys: every parameter of the vehicle and track sets, as vehicle.<key> or track.<key>
 with dots between levels; their types, units and ranges are documented in studies/schema.py
-and the shipped files in studies/data/vehicles/ and studies/data/tracks/ (see the README,
-"Parameter sets").
+and the shipped files in studies/data/vehicles/ and studies/data/tracks/ (the parameter
+reference: docs/reference/parameters.md, generated from the schema).
 """
+
+
+def _docs(*pages: str) -> str:
+    """The help's pointer to the documentation pages that cover a command (Markdown pages
+    under docs/, built into a site by ``mkdocs build`` or served by ``mkdocs serve``)."""
+    return "\ndocumentation: " + ", ".join(f"docs/{page}" for page in pages) + "\n"
 
 
 def _parser() -> argparse.ArgumentParser:
     from studies import __version__
 
     parser = _Parser(prog="python -m studies", description="Railway vehicle dynamics on Exudyn",
-                     epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+                     epilog=EXAMPLES + _docs("index.md", "getting-started.md"),
+                     formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     sim = sub.add_parser("simulate", help="one vehicle on one track at one speed",
-                         epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+                         epilog=EXAMPLES + _docs("getting-started.md", "results.md",
+                                                 "reference/parameters.md"),
+                         formatter_class=argparse.RawDescriptionHelpFormatter)
     sim.add_argument("--vehicle", required=True, help="vehicle set name or YAML file")
     sim.add_argument("--track", required=True, help="track set name or YAML file")
     sim.add_argument("--speed-kmh", type=_finite("km/h"), required=True,
@@ -109,15 +118,20 @@ def _parser() -> argparse.ArgumentParser:
     sim.add_argument("--plot", dest="plot", action="store_true", help=argparse.SUPPRESS)
     sim.add_argument("--quiet", action="store_true", help="no progress output")
     geo = sub.add_parser("contact-geometry", help="wheel-rail contact geometry of a vehicle's "
-                         "wheel profile on a track's rails")
+                         "wheel profile on a track's rails", epilog=_docs("contact.md"),
+                         formatter_class=argparse.RawDescriptionHelpFormatter)
     geo.add_argument("--vehicle", required=True, help="vehicle set name or YAML file")
     geo.add_argument("--track", required=True, help="track set name or YAML file")
     geo.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                      help="override a parameter, e.g. vehicle.wheelset.profile=conical")
     geo.add_argument("--out", required=True, help="folder for contact_table.csv, "
                      "equivalent_conicity.csv, summary.json and the pictures")
-    sub.add_parser("list", help="list the studies and parameter sets")
-    run = sub.add_parser("run", help="run a named study", epilog=EXAMPLES,
+    sub.add_parser("list", help="list the studies and parameter sets",
+                   epilog=_docs("studies.md", "vehicles-and-tracks.md"),
+                   formatter_class=argparse.RawDescriptionHelpFormatter)
+    run = sub.add_parser("run", help="run a named study",
+                         epilog=EXAMPLES + _docs("studies.md", "sweeps.md",
+                                                 "reproducing-the-papers.md"),
                          formatter_class=argparse.RawDescriptionHelpFormatter)
     run.add_argument("name", help="study name (see 'list') or a study design YAML file")
     run.add_argument("--out", default=None, help="output folder (default results/NAME)")

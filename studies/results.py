@@ -189,7 +189,7 @@ class SimulationResult:
     timeseries : dict of str to numpy.ndarray
         Columns as documented in :mod:`vehicle_models.run.recording` (SI units).
     summary : dict
-        Status, indicators and the resolved parameters (see README).
+        Status, indicators and the resolved parameters (docs/results.md).
     """
 
     timeseries: dict[str, np.ndarray]

@@ -2,7 +2,7 @@
 
 This module is the single source of truth for the names and units of the YAML parameter sets
 (``studies/data/vehicles/*.yaml`` and ``studies/data/tracks/*.yaml``). The loader in
-:mod:`studies.parameters` validates a file against it; the README's tables are written from it.
+:mod:`studies.parameters` validates a file against it; the parameter reference of the documentation (docs/hooks.py) is written from it.
 
 All values are SI: lengths [m], masses [kg], forces [N], stiffness [N/m] or [N m/rad],
 damping [N s/m] or [N m s/rad], angles [rad].
@@ -44,7 +44,7 @@ class Field:
     positive : bool
         A number that must be strictly greater than ``low``.
     doc : str
-        One line for the README.
+        One line for the parameter reference.
     """
 
     kind: str

@@ -1,7 +1,7 @@
 """An auxiliary track that leads gently from straight track into the geometry at a station.
 
 A vehicle put centred onto a curve starts far from its quasi-static curving state (see the
-README's known limitations). The settling run of :mod:`vehicle_models.run.initial_state` instead
+docs/limitations.md). The settling run of :mod:`vehicle_models.run.initial_state` instead
 runs the vehicle over an *approach track*: a straight, then a clothoid ramp of curvature and
 cant up to the values of the real track at the station ``s_a = station - copy_length``, then an
 exact copy of the real track from ``s_a`` on. Beyond the ramp the approach track is congruent

@@ -44,8 +44,8 @@ References
 .. [4] F. N. Fritsch, R. E. Carlson, "Monotone piecewise cubic interpolation", SIAM J. Numer.
    Anal. 17 (1980) 238-246 (the PCHIP interpolant).
 
-Modules
--------
+Its modules:
+
 * :mod:`contact.contact_geometry.pair`: the profile pair on the track
   (:class:`ContactPair`, :func:`contact_pair`, :class:`PairError`);
 * :mod:`contact.contact_geometry.contact_point`: one contact point's geometry, Hertz ellipse

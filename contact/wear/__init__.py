@@ -56,8 +56,8 @@ References
    6th International Conference on Contact Mechanics and Wear of Rail/Wheel Systems (CM2003),
    Gothenburg, 2003 (the T-gamma wear index with twin-disc wear coefficients).
 
-Modules
--------
+Its modules:
+
 * :mod:`contact.wear.usfd`: the USFD T-gamma/A wear function (rate, regime, mass, depth);
 * :mod:`contact.wear.archard`: Archard's law, the Jendel wear map, their depth per metre;
 * :mod:`contact.wear.indicators`: T-gamma, distance average, depth per 10 000 km, relative

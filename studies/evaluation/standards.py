@@ -116,7 +116,7 @@ class WeightingFilter:
         return np.polyval(num, s) / np.polyval(den, s)
 
     def gain_at(self, frequency_hz) -> np.ndarray:
-        """Modulus of the weighting at the given frequencies [Hz] [-]."""
+        """Modulus of the weighting (dimensionless) at the given frequencies [Hz]."""
         return np.abs(self.response(frequency_hz))
 
 

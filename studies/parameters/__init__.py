@@ -20,7 +20,7 @@ Modules
 - :mod:`~studies.parameters.validation`: the validator against the schema.
 - :mod:`~studies.parameters.overrides`: ``--set`` items, :func:`parse_overrides`.
 - :mod:`~studies.parameters.messages`: :class:`ParameterError` and the wording of messages.
-- :mod:`~studies.parameters.schema_doc`: :func:`resolve_schema_doc`, the README's tables.
+- :mod:`~studies.parameters.schema_doc`: :func:`resolve_schema_doc`, the rows of the parameter reference page.
 
 This package re-exports the names of the former module ``studies/parameters.py``. A name is
 looked up in the module that defines it: to replace one (a test's monkeypatch), patch it

@@ -119,7 +119,7 @@ def _range_text(f: Field) -> str:
 
 
 def _expect(node: Any, *, unit: bool = True) -> str:
-    """What a schema node expects, in words (used in error messages and the README doc)."""
+    """What a schema node expects, in words (used in error messages and the parameter reference)."""
     if isinstance(node, Field):
         u = f" [{node.unit}]" if unit else ""
         rng = _range_text(node)

@@ -1,4 +1,4 @@
-"""The schema in rows ``(dotted key, unit, doc)``, for the README's tables."""
+"""The schema in rows ``(dotted key, unit, doc)``, for the parameter reference page (docs/hooks.py)."""
 
 from __future__ import annotations
 
@@ -38,7 +38,7 @@ def _doc_rows(schema: Mapping[str, Any], prefix: str,
 
 
 def resolve_schema_doc(*, kind: str | None = None) -> list[tuple[str, str, str]]:
-    """Rows ``(dotted key, unit, doc)`` of the schema, for the README's tables.
+    """Rows ``(dotted key, unit, doc)`` of the schema, for the parameter reference page (docs/hooks.py).
 
     Parameters
     ----------

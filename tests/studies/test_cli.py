@@ -22,7 +22,7 @@ ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "studies" / "data"
 GRAVITY = 9.81  # [m/s^2], the value of track/kinematics.py; standard gravity is 9.80665
 
-#: summary.json keys documented in README.md (section Results)
+#: summary.json keys documented in docs/results.md
 SUMMARY_KEYS = ["status", "stop_time_s", "cause", "speed_mps", "simulated_time_s", "duration_s",
                 "recorded_until_s", "samples", "warnings", "wall_time_s",
                 "vehicle_mass_kg", "parameters", "max_flange_force_N", "max_Y_over_Q",
@@ -261,3 +261,25 @@ def test_geometry_outside_service_limits_runs_with_warnings(tmp_path):
     assert "outside the service limits for the 1435 mm gauge" in summary["warnings"][0]
     for text in summary["warnings"]:
         assert f"warning: {text}" in proc.stderr.splitlines()
+
+
+@pytest.mark.parametrize("command", [[], ["simulate"], ["contact-geometry"], ["list"], ["run"]])
+def test_every_help_names_documentation_pages_that_exist(command):
+    """Issue 26 item 6: ``python -m studies [COMMAND] --help`` ends with the documentation
+    pages that cover it; each is a page of docs/ (or the parameter reference the docs hook
+    generates from the schema)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("docs_hooks", ROOT / "docs" / "hooks.py")
+    hooks = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(hooks)
+    proc = run_cli(*command, "--help")
+    assert proc.returncode == 0, proc.stderr
+    lines = [line for line in proc.stdout.splitlines() if line.startswith("documentation: ")]
+    assert len(lines) == 1, proc.stdout
+    pages = [p.strip() for p in lines[0].removeprefix("documentation: ").split(",")]
+    assert pages
+    for page in pages:
+        assert page.startswith("docs/")
+        name = page.removeprefix("docs/")
+        assert name == hooks.PAGE or (ROOT / page).is_file(), page

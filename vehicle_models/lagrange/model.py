@@ -79,7 +79,7 @@ class LagrangeModel:
     Notes
     -----
     Units: SI throughout (m, kg, s, N, rad). Curvature [1/m] positive for a left curve, cant [m]
-    positive when the right rail is higher (README conventions); the cant angle is
+    positive when the right rail is higher (docs/concepts.md, conventions); the cant angle is
     ``phi_c = asin(cant / 2S)``.
     """
 

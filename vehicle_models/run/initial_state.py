@@ -258,7 +258,7 @@ def settled_state(vehicle: dict, track: dict, *, speed: float, solver: SolverSet
     References
     ----------
     The approach track: :mod:`track.approach`. Quasi-static curving as the state reached by
-    running through a transition: the README's "Model in brief" and the ``curving`` study.
+    running through a transition: docs/concepts.md, "Model in brief" and the ``curving`` study.
     """
 
     start = time.perf_counter()

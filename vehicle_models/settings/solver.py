@@ -48,7 +48,7 @@ class SolverSettings:
         at least by this factor [-], in (0, 1), and recomputes it otherwise
         (``newton.modifiedNewtonContractivity``). None: 0.1 on rigid ground, which keeps the
         Jacobian closer to the flange contact's state (measured on the reference case,
-        README section Speed: 2.42 instead of 3.30 Newton iterations per 2 ms step, 14
+        docs/performance.md: 2.42 instead of 3.30 Newton iterations per 2 ms step, 14
         instead of 6 Jacobians in 20 s, 15 % less CPU time; on the profile contact,
         ``manchester_vehicle1`` on ``curve_R600_h150_1435`` at 120 km/h, 2.78 instead of
         4.88 iterations, 25 % less), and Exudyn's 0.5 for a track with seed 001
