@@ -27,7 +27,8 @@ from pathlib import Path
 from typing import Any, Callable
 
 from studies.catalogue import DESIGN_DIR, STUDIES
-from studies.parameters import ParameterError, _fmt_num, _show, _suggest, read_yaml_file
+from studies.parameters import ParameterError, _show, _suggest, read_yaml_file
+from studies.parameters.messages import range_words
 from studies.schema import RUN_OPTIONS, VEHICLE_SCHEMA, Field, OptionalSection
 
 
@@ -305,26 +306,14 @@ def study_schema(name: str) -> dict[str, Any]:
 # validation
 
 
-def _range(low, high, positive) -> str:
-    if positive and low is None:
-        low = 0.0
-    if low is not None and high is not None:
-        return f" in {'(' if positive else '['}{_fmt_num(low)}, {_fmt_num(high)}]"
-    if low is not None:
-        return f" {'>' if positive else '>='} {_fmt_num(low)}"
-    if high is not None:
-        return f" <= {_fmt_num(high)}"
-    return ""
-
-
 def _expect(node: Any) -> str:
     """What a node expects, in words."""
     if isinstance(node, Field):
         unit = f" [{node.unit}]" if node.unit != "-" else " [-]"
         if node.kind == "number":
-            return f"a number{_range(node.low, node.high, node.positive)}{unit}"
+            return f"a number{range_words(node.low, node.high, node.positive)}{unit}"
         if node.kind == "integer":
-            return f"an integer{_range(node.low, node.high, node.positive)}"
+            return f"an integer{range_words(node.low, node.high, node.positive)}"
         if node.kind == "string":
             return "a non-empty string"
         if node.kind == "bool":
@@ -341,7 +330,7 @@ def _expect(node: Any) -> str:
     if isinstance(node, Numbers):
         size = f"a list of {node.length} " if node.length else "a non-empty list of "
         what = "integers" if node.integer else "numbers"
-        return (f"{size}{what}, each{_range(node.low, node.high, node.positive)} "
+        return (f"{size}{what}, each{range_words(node.low, node.high, node.positive)} "
                 f"[{node.unit}]")
     if isinstance(node, Items):
         return "a non-empty list of mappings with keys " + ", ".join(node.fields)

@@ -105,17 +105,22 @@ def _show(value: Any) -> str:
     return text if len(text) <= _SHOW_LIMIT else text[:_SHOW_LIMIT - 3] + "..."
 
 
-def _range_text(f: Field) -> str:
-    low, high = f.low, f.high
-    if f.positive and low is None:
+def range_words(low: float | None, high: float | None, positive: bool) -> str:
+    """A range in words for a message: `` in (0, 1]``, `` >= 2``, `` <= 5`` or nothing
+    (``positive``: the lower bound, 0 when none is given, is excluded)."""
+    if positive and low is None:
         low = 0.0
     if low is not None and high is not None:
-        return f" in {'(' if f.positive else '['}{_fmt_num(low)}, {_fmt_num(high)}]"
+        return f" in {'(' if positive else '['}{_fmt_num(low)}, {_fmt_num(high)}]"
     if low is not None:
-        return f" {'>' if f.positive else '>='} {_fmt_num(low)}"
+        return f" {'>' if positive else '>='} {_fmt_num(low)}"
     if high is not None:
         return f" <= {_fmt_num(high)}"
     return ""
+
+
+def _range_text(f: Field) -> str:
+    return range_words(f.low, f.high, f.positive)
 
 
 def _expect(node: Any, *, unit: bool = True) -> str:

@@ -1,5 +1,5 @@
 """Forced body tilt in a run: a small deterministic controller that follows seed 000's tilt
-law (eq. 12-14; the law itself: :mod:`vehicle_models.control.tilt_law`, re-exported here).
+law (eq. 12-14; the law itself: :mod:`vehicle_models.control.tilt_law`).
 
 Pure Python (no Exudyn): the assembly calls :meth:`TiltController.update` from a PreStep user
 function and applies the returned angle to the body supports.
@@ -16,23 +16,9 @@ from __future__ import annotations
 import math
 
 from vehicle_models.control.tilt_law import (COMFORT_LIMIT_MPS2, MAX_TILT_ANGLE_RAD, MODES,
-                                             _check_max_angle, body_lateral_acceleration,
-                                             comfort_speed_limit, compensating_tilt_angle,
-                                             seed_lateral_acceleration, steady_tilt_angle,
-                                             tilt_angle_from_support_lift)
+                                             _check_max_angle, compensating_tilt_angle)
 
-__all__ = [
-    "COMFORT_LIMIT_MPS2",
-    "MAX_TILT_ANGLE_RAD",
-    "MODES",
-    "TiltController",
-    "body_lateral_acceleration",
-    "compensating_tilt_angle",
-    "comfort_speed_limit",
-    "seed_lateral_acceleration",
-    "steady_tilt_angle",
-    "tilt_angle_from_support_lift",
-]
+__all__ = ["TiltController"]
 
 
 class TiltController:

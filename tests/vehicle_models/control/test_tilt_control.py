@@ -8,8 +8,8 @@ import math
 import numpy as np
 import pytest
 
-from vehicle_models.control.tilt_control import (TiltController, compensating_tilt_angle,
-                                                 tilt_angle_from_support_lift)
+from vehicle_models.control.tilt_control import TiltController
+from vehicle_models.control.tilt_law import compensating_tilt_angle, tilt_angle_from_support_lift
 
 
 def test_support_lift_eq_14():
