@@ -42,6 +42,7 @@ nav:
   - Reproducing the papers: reproducing-the-papers.md
   - Results: results.md
   - Sweeps: sweeps.md
+  - Examples: examples.md
   - Performance: performance.md
   - Validation: validation.md
   - Known limitations: limitations.md
